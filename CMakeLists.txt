@@ -1,0 +1,109 @@
+cmake_minimum_required(VERSION 3.16)
+project(proxnlp VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PROXNLP_BUILD_TESTS "Build the tests" ON)
+option(PROXNLP_BUILD_EXAMPLES "Build the examples" ON)
+option(PROXNLP_BUILD_BENCHMARKS "Build the benchmarks" OFF)
+
+find_package(Ceres 2.1 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+file(GLOB PROXNLP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
+add_library(proxnlp ${PROXNLP_SOURCES})
+add_library(proxnlp::proxnlp ALIAS proxnlp)
+target_compile_features(proxnlp PUBLIC cxx_std_17)
+target_include_directories(proxnlp
+  PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:include>
+  PRIVATE
+    ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(proxnlp PUBLIC Ceres::ceres Eigen3::Eigen)
+set_target_properties(proxnlp PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+if(PROXNLP_BUILD_TESTS OR PROXNLP_BUILD_EXAMPLES)
+  enable_testing()
+endif()
+
+if(PROXNLP_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  file(GLOB PROXNLP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*_test.cc)
+  foreach(test_source ${PROXNLP_TESTS})
+    get_filename_component(test_name ${test_source} NAME_WE)
+    add_executable(${test_name} ${test_source})
+    target_link_libraries(${test_name} PRIVATE proxnlp GTest::gtest_main GTest::gmock)
+    target_include_directories(${test_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+    target_compile_definitions(${test_name} PRIVATE
+      PROXNLP_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../shared/data")
+    gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60)
+  endforeach()
+endif()
+
+if(PROXNLP_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+
+if(PROXNLP_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+
+# --- Installation and the exported CMake package ------------------------------
+# `find_package(proxnlp CONFIG)` then `target_link_libraries(app PRIVATE
+# proxnlp::proxnlp)` from another project; tests/packaging checks that it works.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+set(PROXNLP_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/proxnlp)
+
+set_target_properties(proxnlp PROPERTIES EXPORT_NAME proxnlp)
+install(TARGETS proxnlp
+  EXPORT proxnlpTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# Public headers only (include/proxnlp and include/proxnlp/internal); src/
+# stays private.
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/proxnlp
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+  FILES_MATCHING PATTERN "*.h")
+install(EXPORT proxnlpTargets
+  NAMESPACE proxnlp::
+  FILE proxnlpTargets.cmake
+  DESTINATION ${PROXNLP_INSTALL_CMAKEDIR})
+
+configure_package_config_file(
+  ${CMAKE_CURRENT_SOURCE_DIR}/cmake/proxnlpConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/proxnlpConfig.cmake
+  INSTALL_DESTINATION ${PROXNLP_INSTALL_CMAKEDIR})
+# 0.x releases may break the API between minor versions.
+write_basic_package_version_file(
+  ${CMAKE_CURRENT_BINARY_DIR}/proxnlpConfigVersion.cmake
+  VERSION ${PROJECT_VERSION}
+  COMPATIBILITY SameMinorVersion)
+install(FILES
+  ${CMAKE_CURRENT_BINARY_DIR}/proxnlpConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/proxnlpConfigVersion.cmake
+  DESTINATION ${PROXNLP_INSTALL_CMAKEDIR})
+
+# Packaging test: installs this build tree into a prefix inside the build
+# directory, then configures, builds and runs tests/packaging against it.
+if(PROXNLP_BUILD_TESTS)
+  add_test(NAME packaging
+    COMMAND ${CMAKE_COMMAND}
+      -DPROXNLP_BINARY_DIR=${CMAKE_BINARY_DIR}
+      -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/tests/packaging
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/packaging_test
+      -DCONFIG=$<CONFIG>
+      -DGENERATOR=${CMAKE_GENERATOR}
+      -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/packaging/run_packaging_test.cmake)
+  set_tests_properties(packaging PROPERTIES TIMEOUT 600)
+endif()

@@ -1,0 +1,17 @@
+// proxnlp: equality and inequality constraints for Ceres Solver problems,
+// solved by the ProxNLP primal-dual augmented Lagrangian method.
+//
+// Umbrella header.
+
+#ifndef PROXNLP_PROXNLP_H_
+#define PROXNLP_PROXNLP_H_
+
+#include "proxnlp/autodiff_function.h"
+#include "proxnlp/constraint_set.h"
+#include "proxnlp/iteration_callback.h"
+#include "proxnlp/problem.h"
+#include "proxnlp/second_order_function.h"
+#include "proxnlp/solver.h"
+#include "proxnlp/types.h"
+
+#endif  // PROXNLP_PROXNLP_H_

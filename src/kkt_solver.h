@@ -1,0 +1,88 @@
+// Solves the primal-dual Newton (KKT) system of the pdAL method
+//
+//   [ H + δI   J_Aᵀ ] [dx]     [ r_x ]
+//   [ J_A      −μI  ] [dλ] = − [ r_λ ]
+//
+// where J_A is J with its inactive rows zeroed (so an inactive row reads
+// −μ dλ_i = −r_λ,i). δ ≥ 0 is chosen by inertia correction: the smallest
+// value in the sequence 0, δ_min·growth^k (started near the previous
+// successful δ) for which the factorisation shows n positive and m negative
+// pivots. The solution is then refined against K(δ), the matrix factored:
+// when δ = 0 was rejected, K(0) is singular or has the wrong inertia and
+// refining towards it would undo the correction (see kkt_solver.cc).
+
+#ifndef PROXNLP_SRC_KKT_SOLVER_H_
+#define PROXNLP_SRC_KKT_SOLVER_H_
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "Eigen/Core"
+#include "Eigen/SparseCore"
+#include "proxnlp/types.h"
+
+namespace proxnlp::internal {
+
+using Vector = Eigen::VectorXd;
+// Column-major sparse matrix with int indices.
+using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+
+struct KktSolverOptions {
+  // DENSE_LDLT or SPARSE_LDLT (AUTO is resolved before).
+  LinearSolverType type = LinearSolverType::DENSE_LDLT;
+  double min_regularization = 1e-8;
+  double max_regularization = 1e10;
+  // Growth of δ after a failed trial with δ > 0 when the previous solve
+  // needed δ > 0 ...
+  double regularization_increase_factor = 10.0;
+  // ... and when it did not (nothing is known about δ's size yet).
+  double first_regularization_increase_factor = 100.0;
+  // A pivot d_i with |d_i| ≤ this × (largest |entry| of row i of K(δ))
+  // counts as zero, i.e. as wrong inertia: the matrix is numerically
+  // singular. Must stay below μ/‖J_i‖∞ for the constraint rows.
+  double pivot_relative_tolerance = 1e-13;
+  int max_num_refinement_steps = 5;
+  // Refinement stops when ‖residual‖∞ ≤ this × (1 + ‖rhs‖∞).
+  double refinement_relative_tolerance = 1e-14;
+};
+
+struct KktSolveStats {
+  // δ used for the returned step.
+  double regularization = 0.0;
+  int num_factorizations = 0;
+  // Accepted refinement steps.
+  int num_refinement_steps = 0;
+  // ‖K(δ)·step + rhs‖∞ after refinement, δ = regularization.
+  double residual_norm = 0.0;
+};
+
+class KktSolver {
+ public:
+  virtual ~KktSolver() = default;
+
+  // Creates a solver for n = hessian.cols() primal and m = jacobian.rows()
+  // dual unknowns. The sparsity patterns of the `hessian` and `jacobian`
+  // passed to Solve must equal those passed here (values may differ; the
+  // pattern includes explicit zeros): the sparse solver computes its
+  // fill-reducing ordering and symbolic factorisation here, once.
+  // `hessian` holds the lower triangle (diagonal included) of H.
+  static std::unique_ptr<KktSolver> Create(const KktSolverOptions& options,
+                                           const SparseMatrix& hessian,
+                                           const SparseMatrix& jacobian,
+                                           std::string* error);
+
+  // Solves the system above. `active` has m entries. On success fills
+  // dx (n) and dlambda (m) and returns true; returns false (with `error`)
+  // when no δ ≤ max_regularization gives the right inertia or the
+  // factorisation fails numerically.
+  virtual bool Solve(const SparseMatrix& hessian, const SparseMatrix& jacobian,
+                     const std::vector<bool>& active, double mu,
+                     const Vector& r_x, const Vector& r_lambda, Vector* dx,
+                     Vector* dlambda, KktSolveStats* stats,
+                     std::string* error) = 0;
+};
+
+}  // namespace proxnlp::internal
+
+#endif  // PROXNLP_SRC_KKT_SOLVER_H_

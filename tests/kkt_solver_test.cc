@@ -1,0 +1,676 @@
+#include "kkt_solver.h"
+
+#include <cmath>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "Eigen/Dense"
+#include "Eigen/SparseCholesky"
+#include "Eigen/SparseCore"
+#include "gtest/gtest.h"
+#include "proxnlp/types.h"
+
+namespace proxnlp::internal {
+namespace {
+
+using Eigen::MatrixXd;
+
+// One instance of the KKT system, with H given densely (symmetric) so that
+// references can be computed independently of the solver's assembly.
+struct KktProblem {
+  SparseMatrix hessian;  // Lower triangle of H (pattern may hold zeros).
+  SparseMatrix jacobian;
+  std::vector<bool> active;
+  double mu = 1.0;
+  Vector r_x;
+  Vector r_lambda;
+
+  int n() const { return static_cast<int>(hessian.cols()); }
+  int m() const { return static_cast<int>(jacobian.rows()); }
+  Vector Rhs() const {
+    Vector rhs(n() + m());
+    rhs << r_x, r_lambda;
+    return rhs;
+  }
+};
+
+struct KktStep {
+  Vector dx;
+  Vector dlambda;
+  KktSolveStats stats;
+  Vector Stacked() const {
+    Vector s(dx.size() + dlambda.size());
+    s << dx, dlambda;
+    return s;
+  }
+};
+
+double Uniform(std::mt19937* rng, double lo, double hi) {
+  return std::uniform_real_distribution<double>(lo, hi)(*rng);
+}
+
+Vector RandomVector(int size, std::mt19937* rng) {
+  Vector v(size);
+  for (int i = 0; i < size; ++i) v[i] = Uniform(rng, -1.0, 1.0);
+  return v;
+}
+
+MatrixXd RandomMatrix(int rows, int cols, std::mt19937* rng) {
+  MatrixXd a(rows, cols);
+  for (int j = 0; j < cols; ++j) {
+    for (int i = 0; i < rows; ++i) a(i, j) = Uniform(rng, -1.0, 1.0);
+  }
+  return a;
+}
+
+// Random orthogonal Q, so that Q diag(eigenvalues) Qᵀ has known spectrum.
+MatrixXd SymmetricWithEigenvalues(const Vector& eigenvalues,
+                                  std::mt19937* rng) {
+  const int n = static_cast<int>(eigenvalues.size());
+  Eigen::HouseholderQR<MatrixXd> qr(RandomMatrix(n, n, rng));
+  const MatrixXd q = qr.householderQ();
+  return q * eigenvalues.asDiagonal() * q.transpose();
+}
+
+// The lower triangle of the dense symmetric `h`, every entry stored
+// (including exact zeros).
+SparseMatrix LowerTriangle(const MatrixXd& h) {
+  std::vector<Eigen::Triplet<double>> triplets;
+  for (int j = 0; j < h.cols(); ++j) {
+    for (int i = j; i < h.rows(); ++i) triplets.emplace_back(i, j, h(i, j));
+  }
+  SparseMatrix lower(h.rows(), h.cols());
+  lower.setFromTriplets(triplets.begin(), triplets.end());
+  return lower;
+}
+
+SparseMatrix AllEntries(const MatrixXd& a) {
+  std::vector<Eigen::Triplet<double>> triplets;
+  for (int j = 0; j < a.cols(); ++j) {
+    for (int i = 0; i < a.rows(); ++i) triplets.emplace_back(i, j, a(i, j));
+  }
+  SparseMatrix s(a.rows(), a.cols());
+  s.setFromTriplets(triplets.begin(), triplets.end());
+  return s;
+}
+
+// Dense K(δ) = [[H + δI, J_Aᵀ], [J_A, −μI]] built from the problem.
+MatrixXd DenseKkt(const KktProblem& p, double delta) {
+  const int n = p.n();
+  const int m = p.m();
+  const MatrixXd lower = MatrixXd(p.hessian);
+  MatrixXd h = lower + lower.transpose();
+  h.diagonal() = lower.diagonal();
+  MatrixXd j_a = MatrixXd(p.jacobian);
+  for (int i = 0; i < m; ++i) {
+    if (!p.active[i]) j_a.row(i).setZero();
+  }
+  MatrixXd k = MatrixXd::Zero(n + m, n + m);
+  k.topLeftCorner(n, n) = h + delta * MatrixXd::Identity(n, n);
+  k.bottomLeftCorner(m, n) = j_a;
+  k.topRightCorner(n, m) = j_a.transpose();
+  k.bottomRightCorner(m, m) = -p.mu * MatrixXd::Identity(m, m);
+  return k;
+}
+
+Vector ReferenceSolution(const KktProblem& p, double delta) {
+  return DenseKkt(p, delta).fullPivLu().solve(-p.Rhs());
+}
+
+// ‖K(δ)·step + rhs‖∞ / (1 + ‖rhs‖∞).
+double RelativeResidual(const KktProblem& p, double delta,
+                        const KktStep& step) {
+  const Vector rhs = p.Rhs();
+  const Vector residual = DenseKkt(p, delta) * step.Stacked() + rhs;
+  return residual.lpNorm<Eigen::Infinity>() /
+         (1.0 + rhs.lpNorm<Eigen::Infinity>());
+}
+
+double RelativeError(const Vector& actual, const Vector& expected) {
+  return (actual - expected).lpNorm<Eigen::Infinity>() /
+         (1.0 + expected.lpNorm<Eigen::Infinity>());
+}
+
+// Small dense-pattern problem with H = Q diag(eigenvalues) Qᵀ and random J.
+KktProblem MakeProblem(const Vector& eigenvalues, int m, double mu,
+                       unsigned seed) {
+  std::mt19937 rng(seed);
+  const int n = static_cast<int>(eigenvalues.size());
+  KktProblem p;
+  p.hessian = LowerTriangle(SymmetricWithEigenvalues(eigenvalues, &rng));
+  p.jacobian = AllEntries(RandomMatrix(m, n, &rng));
+  p.active.assign(m, true);
+  p.mu = mu;
+  p.r_x = RandomVector(n, &rng);
+  p.r_lambda = RandomVector(m, &rng);
+  return p;
+}
+
+Vector LinSpaced(int size, double lo, double hi) {
+  return Vector::LinSpaced(size, lo, hi);
+}
+
+std::unique_ptr<KktSolver> MakeSolver(LinearSolverType type,
+                                      const KktProblem& p,
+                                      KktSolverOptions options = {}) {
+  options.type = type;
+  std::string error;
+  std::unique_ptr<KktSolver> solver =
+      KktSolver::Create(options, p.hessian, p.jacobian, &error);
+  EXPECT_NE(solver, nullptr) << error;
+  return solver;
+}
+
+// Solves, expecting success.
+KktStep SolveOrDie(KktSolver* solver, const KktProblem& p) {
+  KktStep step;
+  std::string error;
+  const bool ok =
+      solver->Solve(p.hessian, p.jacobian, p.active, p.mu, p.r_x, p.r_lambda,
+                    &step.dx, &step.dlambda, &step.stats, &error);
+  EXPECT_TRUE(ok) << error;
+  EXPECT_EQ(step.dx.size(), p.n());
+  EXPECT_EQ(step.dlambda.size(), p.m());
+  return step;
+}
+
+class KktSolverTest : public ::testing::TestWithParam<LinearSolverType> {};
+
+TEST_P(KktSolverTest, SpdHessianSolvesExactlyWithoutRegularization) {
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    SCOPED_TRACE(seed);
+    const KktProblem p = MakeProblem(LinSpaced(6, 0.5, 4.0), 3, 0.1, seed);
+    auto solver = MakeSolver(GetParam(), p);
+    ASSERT_NE(solver, nullptr);
+    const KktStep step = SolveOrDie(solver.get(), p);
+    EXPECT_EQ(step.stats.regularization, 0.0);
+    EXPECT_EQ(step.stats.num_factorizations, 1);
+    EXPECT_LE(RelativeResidual(p, 0.0, step), 1e-14);
+    EXPECT_LE(step.stats.residual_norm, 1e-14 * (1 + p.Rhs().lpNorm<Eigen::Infinity>()));
+    // The reported residual is the true one (up to rounding in the product).
+    const double true_residual =
+        (DenseKkt(p, 0.0) * step.Stacked() + p.Rhs()).lpNorm<Eigen::Infinity>();
+    EXPECT_NEAR(step.stats.residual_norm, true_residual, 1e-15);
+    EXPECT_LE(RelativeError(step.Stacked(), ReferenceSolution(p, 0.0)), 1e-12);
+  }
+}
+
+TEST(KktSolverCrossTest, DenseAndSparseAgree) {
+  for (unsigned seed = 10; seed < 20; ++seed) {
+    SCOPED_TRACE(seed);
+    KktProblem p = MakeProblem(LinSpaced(6 + seed % 3, 0.1, 10.0),
+                               3 + seed % 2, 0.01, seed);
+    p.active[1] = false;
+    auto dense = MakeSolver(LinearSolverType::DENSE_LDLT, p);
+    auto sparse = MakeSolver(LinearSolverType::SPARSE_LDLT, p);
+    ASSERT_NE(dense, nullptr);
+    ASSERT_NE(sparse, nullptr);
+    const KktStep a = SolveOrDie(dense.get(), p);
+    const KktStep b = SolveOrDie(sparse.get(), p);
+    EXPECT_LE(RelativeError(a.Stacked(), b.Stacked()), 1e-10);
+    EXPECT_LE(RelativeResidual(p, 0.0, a), 1e-12);
+    EXPECT_LE(RelativeResidual(p, 0.0, b), 1e-12);
+  }
+}
+
+TEST_P(KktSolverTest, InactiveRowsDecouple) {
+  KktProblem p = MakeProblem(LinSpaced(6, 1.0, 3.0), 4, 0.05, 7);
+  p.active = {true, false, true, false};
+  auto solver = MakeSolver(GetParam(), p);
+  ASSERT_NE(solver, nullptr);
+  const KktStep step = SolveOrDie(solver.get(), p);
+
+  // −μ dλ_i = −r_λ,i on an inactive row.
+  EXPECT_NEAR(step.dlambda[1], p.r_lambda[1] / p.mu,
+              1e-13 * std::abs(p.r_lambda[1] / p.mu));
+  EXPECT_NEAR(step.dlambda[3], p.r_lambda[3] / p.mu,
+              1e-13 * std::abs(p.r_lambda[3] / p.mu));
+
+  // The other unknowns solve the system with the inactive rows removed.
+  KktProblem reduced = p;
+  const MatrixXd j = MatrixXd(p.jacobian);
+  MatrixXd j_active(2, p.n());
+  j_active << j.row(0), j.row(2);
+  reduced.jacobian = AllEntries(j_active);
+  reduced.active = {true, true};
+  reduced.r_lambda = Vector(2);
+  reduced.r_lambda << p.r_lambda[0], p.r_lambda[2];
+  const Vector expected = ReferenceSolution(reduced, 0.0);
+  EXPECT_LE(RelativeError(step.dx, expected.head(p.n())), 1e-12);
+  EXPECT_NEAR(step.dlambda[0], expected[p.n()], 1e-12);
+  EXPECT_NEAR(step.dlambda[2], expected[p.n() + 1], 1e-12);
+
+  // The values held in inactive rows must not matter at all.
+  KktProblem scrambled = p;
+  std::mt19937 rng(99);
+  for (int c = 0; c < scrambled.jacobian.outerSize(); ++c) {
+    for (SparseMatrix::InnerIterator it(scrambled.jacobian, c); it; ++it) {
+      if (!p.active[it.row()]) it.valueRef() = 1e3 * Uniform(&rng, -1, 1);
+    }
+  }
+  const KktStep step2 = SolveOrDie(solver.get(), scrambled);
+  EXPECT_LE((step2.Stacked() - step.Stacked()).lpNorm<Eigen::Infinity>(),
+            1e-13 * (1 + step.Stacked().lpNorm<Eigen::Infinity>()));
+}
+
+TEST_P(KktSolverTest, IndefiniteHessianIsRegularizedToTheRightInertia) {
+  for (unsigned seed = 30; seed < 35; ++seed) {
+    SCOPED_TRACE(seed);
+    Vector eigenvalues(7);
+    eigenvalues << -3.0, -0.5, 0.5, 1.0, 2.0, 3.0, 4.0;
+    // Few, weakly weighted constraints (large μ): they cannot fix the
+    // negative curvature, so δ > 0 is needed.
+    KktProblem p = MakeProblem(eigenvalues, 2, 10.0, seed);
+    auto solver = MakeSolver(GetParam(), p);
+    ASSERT_NE(solver, nullptr);
+    const KktStep step = SolveOrDie(solver.get(), p);
+    const double delta = step.stats.regularization;
+    EXPECT_GT(delta, 0.0);
+
+    auto inertia = [&](double d, int* num_positive, int* num_negative) {
+      const Vector ev =
+          Eigen::SelfAdjointEigenSolver<MatrixXd>(DenseKkt(p, d)).eigenvalues();
+      *num_positive = static_cast<int>((ev.array() > 1e-12).count());
+      *num_negative = static_cast<int>((ev.array() < -1e-12).count());
+    };
+    int num_positive = 0;
+    int num_negative = 0;
+    inertia(delta, &num_positive, &num_negative);
+    EXPECT_EQ(num_positive, p.n());
+    EXPECT_EQ(num_negative, p.m());
+    // δ is the first of 0, 1e-8, 1e-6, ... with the right inertia.
+    EXPECT_EQ(step.stats.num_factorizations,
+              2 + static_cast<int>(std::lround(std::log10(delta / 1e-8) / 2)));
+    inertia(delta / 100, &num_positive, &num_negative);
+    EXPECT_NE(num_positive, p.n());
+
+    // The step solves the regularised system it was computed with.
+    EXPECT_LE(RelativeResidual(p, delta, step), 1e-13);
+    EXPECT_LE(RelativeError(step.Stacked(), ReferenceSolution(p, delta)),
+              1e-11);
+  }
+}
+
+TEST(KktSolverCrossTest, DenseAndSparseChooseTheSameRegularization) {
+  for (unsigned seed = 40; seed < 45; ++seed) {
+    SCOPED_TRACE(seed);
+    Vector eigenvalues(6);
+    eigenvalues << -2.0, 0.5, 1.0, 2.0, 3.0, 4.0;
+    const KktProblem p = MakeProblem(eigenvalues, 3, 5.0, seed);
+    auto dense = MakeSolver(LinearSolverType::DENSE_LDLT, p);
+    auto sparse = MakeSolver(LinearSolverType::SPARSE_LDLT, p);
+    const KktStep a = SolveOrDie(dense.get(), p);
+    const KktStep b = SolveOrDie(sparse.get(), p);
+    EXPECT_EQ(a.stats.regularization, b.stats.regularization);
+    EXPECT_GT(a.stats.regularization, 0.0);
+    EXPECT_LE(RelativeError(a.Stacked(), b.Stacked()), 1e-10);
+  }
+}
+
+// With every row inactive the needed δ is exactly −λ_min(H) = 2, so the
+// sequence of trials is predictable.
+TEST_P(KktSolverTest, RegularizationStartsNearThePreviousOneAndDecays) {
+  Vector eigenvalues(6);
+  eigenvalues << -2.0, 1.0, 2.0, 3.0, 4.0, 5.0;
+  KktProblem indefinite = MakeProblem(eigenvalues, 3, 0.1, 50);
+  indefinite.active.assign(3, false);
+  auto solver = MakeSolver(GetParam(), indefinite);
+  ASSERT_NE(solver, nullptr);
+
+  // No previous δ: 0, 1e-8, 1e-6, 1e-4, 1e-2, 1 fail, 100 succeeds.
+  KktStep step = SolveOrDie(solver.get(), indefinite);
+  EXPECT_EQ(step.stats.regularization, 100.0);
+  EXPECT_EQ(step.stats.num_factorizations, 7);
+  EXPECT_LE(RelativeResidual(indefinite, 100.0, step), 1e-14);
+
+  // Then δ_prev/3 while that is enough: 33.3, 11.1, 3.70 ...
+  for (int k = 1; k <= 3; ++k) {
+    step = SolveOrDie(solver.get(), indefinite);
+    EXPECT_DOUBLE_EQ(step.stats.regularization, 100.0 / std::pow(3.0, k));
+    EXPECT_EQ(step.stats.num_factorizations, 1);
+  }
+  // ... 1.23 < 2 fails, then ×10.
+  step = SolveOrDie(solver.get(), indefinite);
+  EXPECT_DOUBLE_EQ(step.stats.regularization, 10 * 100.0 / 81.0);
+  EXPECT_EQ(step.stats.num_factorizations, 2);
+  EXPECT_LE(RelativeResidual(indefinite, step.stats.regularization, step),
+            1e-14);
+
+  // Once H is positive definite, δ decays by 3 per solve and is dropped to
+  // exactly 0 when it would fall below min_regularization (1e-8).
+  KktProblem definite = MakeProblem(LinSpaced(6, 1.0, 2.0), 3, 0.1, 51);
+  definite.active.assign(3, false);
+  double expected = 10 * 100.0 / 81.0;
+  while (expected / 3 >= 1e-8) {
+    expected /= 3;
+    step = SolveOrDie(solver.get(), definite);
+    ASSERT_DOUBLE_EQ(step.stats.regularization, expected);
+    ASSERT_EQ(step.stats.num_factorizations, 1);
+  }
+  step = SolveOrDie(solver.get(), definite);
+  EXPECT_EQ(step.stats.regularization, 0.0);
+  EXPECT_EQ(step.stats.num_factorizations, 1);
+  EXPECT_LE(RelativeError(step.Stacked(), ReferenceSolution(definite, 0.0)),
+            1e-13);
+}
+
+TEST_P(KktSolverTest, SingularHessianWithoutConstraintsGetsMinRegularization) {
+  std::mt19937 rng(60);
+  const MatrixXd a = RandomMatrix(4, 6, &rng);
+  const MatrixXd h = a.transpose() * a;  // Rank 4.
+  KktProblem p;
+  p.hessian = LowerTriangle(h);
+  p.jacobian = SparseMatrix(0, 6);
+  p.r_x = h * RandomVector(6, &rng);  // In the range of H: bounded step.
+  p.r_lambda = Vector(0);
+  auto solver = MakeSolver(GetParam(), p);
+  ASSERT_NE(solver, nullptr);
+  const KktStep step = SolveOrDie(solver.get(), p);
+  EXPECT_EQ(step.stats.regularization, 1e-8);
+  EXPECT_EQ(step.stats.num_factorizations, 2);
+  EXPECT_LE(RelativeResidual(p, 1e-8, step), 1e-12);
+}
+
+// H = diag(0, 2, 3, 4) with the (0, 0) entry absent from the pattern: the
+// sparse solver must still store the δ diagonal there.
+TEST_P(KktSolverTest, HessianPatternWithoutSomeDiagonalEntries) {
+  std::vector<Eigen::Triplet<double>> triplets = {
+      {1, 1, 2.0}, {2, 2, 3.0}, {3, 3, 4.0}, {2, 0, 0.0}};
+  KktProblem p;
+  p.hessian = SparseMatrix(4, 4);
+  p.hessian.setFromTriplets(triplets.begin(), triplets.end());
+  MatrixXd j(1, 4);
+  j << 1.0, 0.5, 0.0, 0.0;
+  p.jacobian = AllEntries(j);
+  p.active = {true};
+  p.mu = 0.1;
+  p.r_x = Vector::LinSpaced(4, -1.0, 1.0);
+  p.r_lambda = Vector::Constant(1, 0.3);
+  auto solver = MakeSolver(GetParam(), p);
+  ASSERT_NE(solver, nullptr);
+
+  // The constraint supplies the missing curvature: δ = 0 works.
+  KktStep step = SolveOrDie(solver.get(), p);
+  EXPECT_EQ(step.stats.regularization, 0.0);
+  EXPECT_LE(RelativeError(step.Stacked(), ReferenceSolution(p, 0.0)), 1e-13);
+
+  // Without it H is singular and δ_min is needed.
+  p.active = {false};
+  step = SolveOrDie(solver.get(), p);
+  EXPECT_EQ(step.stats.regularization, 1e-8);
+  EXPECT_EQ(step.stats.num_factorizations, 2);
+  EXPECT_LE(RelativeResidual(p, 1e-8, step), 1e-13);
+  EXPECT_NEAR(step.dx[0], -p.r_x[0] / 1e-8, 1e-12 * std::abs(p.r_x[0] / 1e-8));
+}
+
+// H indefinite but positive definite on the null space of the (active)
+// constraints: with small μ the KKT matrix already has the right inertia,
+// although it is not quasi-definite (the sparse factorisation does not
+// pivot, so this exercises it beyond its comfort zone).
+TEST_P(KktSolverTest, ConstraintsCanSupplyTheMissingCurvature) {
+  Vector eigenvalues(6);
+  eigenvalues << -1.0, -0.5, 1.0, 2.0, 3.0, 4.0;
+  const KktProblem p = MakeProblem(eigenvalues, 3, 1e-6, 70);
+  auto solver = MakeSolver(GetParam(), p);
+  ASSERT_NE(solver, nullptr);
+  const KktStep step = SolveOrDie(solver.get(), p);
+  EXPECT_EQ(step.stats.regularization, 0.0);
+  EXPECT_LE(RelativeResidual(p, 0.0, step), 1e-12);
+  EXPECT_LE(RelativeError(step.Stacked(), ReferenceSolution(p, 0.0)), 1e-9);
+}
+
+TEST_P(KktSolverTest, TinyMuEqualityLikeSystemIsSolvedAccurately) {
+  for (unsigned seed = 80; seed < 85; ++seed) {
+    SCOPED_TRACE(seed);
+    KktProblem p = MakeProblem(LinSpaced(8, 0.5, 5.0), 4, 1e-9, seed);
+    p.active[2] = false;
+    auto solver = MakeSolver(GetParam(), p);
+    ASSERT_NE(solver, nullptr);
+    const KktStep step = SolveOrDie(solver.get(), p);
+    EXPECT_EQ(step.stats.regularization, 0.0);
+    EXPECT_LE(RelativeResidual(p, 0.0, step), 1e-12);
+    EXPECT_NEAR(step.dlambda[2], p.r_lambda[2] / p.mu,
+                1e-13 * std::abs(p.r_lambda[2] / p.mu));
+    // The active constraints are linearised almost exactly: J_A dx ≈ −r_λ
+    // up to μ dλ.
+    const Vector j_dx = MatrixXd(p.jacobian) * step.dx;
+    for (int i : {0, 1, 3}) {
+      EXPECT_NEAR(j_dx[i], -p.r_lambda[i], 1e-8);
+    }
+    const Vector reference = ReferenceSolution(p, 0.0);
+    EXPECT_LE(RelativeError(step.dx, reference.head(p.n())), 1e-10);
+    for (int i : {0, 1, 3}) {
+      EXPECT_NEAR(step.dlambda[i], reference[p.n() + i],
+                  1e-8 * (1 + std::abs(reference[p.n() + i])));
+    }
+  }
+}
+
+// Random sparse patterns with explicit zeros; the values (and the active
+// set and μ) change between calls while the pattern stays fixed.
+TEST_P(KktSolverTest, ValuesChangeBetweenCallsWithTheSamePattern) {
+  const int n = 9;
+  const int m = 4;
+  std::mt19937 rng(90);
+  std::vector<Eigen::Triplet<double>> h_pattern;
+  std::vector<Eigen::Triplet<double>> j_pattern;
+  for (int j = 0; j < n; ++j) {
+    h_pattern.emplace_back(j, j, 0.0);
+    for (int i = j + 1; i < n; ++i) {
+      if (Uniform(&rng, 0, 1) < 0.3) h_pattern.emplace_back(i, j, 0.0);
+    }
+    for (int i = 0; i < m; ++i) {
+      if (Uniform(&rng, 0, 1) < 0.4) j_pattern.emplace_back(i, j, 0.0);
+    }
+  }
+  KktProblem p;
+  p.hessian = SparseMatrix(n, n);
+  p.hessian.setFromTriplets(h_pattern.begin(), h_pattern.end());
+  p.jacobian = SparseMatrix(m, n);
+  p.jacobian.setFromTriplets(j_pattern.begin(), j_pattern.end());
+
+  // Values: some stored entries are exactly zero (probability 1/3); H is
+  // made diagonally dominant.
+  auto randomize = [&](KktProblem* q) {
+    Vector off_sums = Vector::Zero(n);
+    for (int c = 0; c < n; ++c) {
+      for (SparseMatrix::InnerIterator it(q->hessian, c); it; ++it) {
+        if (it.row() == c) continue;
+        it.valueRef() = Uniform(&rng, 0, 1) < 1.0 / 3 ? 0.0
+                                                      : Uniform(&rng, -1, 1);
+        off_sums[c] += std::abs(it.value());
+        off_sums[it.row()] += std::abs(it.value());
+      }
+    }
+    for (int c = 0; c < n; ++c) {
+      q->hessian.coeffRef(c, c) = off_sums[c] + Uniform(&rng, 0.1, 1.0);
+      for (SparseMatrix::InnerIterator it(q->jacobian, c); it; ++it) {
+        it.valueRef() = Uniform(&rng, 0, 1) < 1.0 / 3 ? 0.0
+                                                      : Uniform(&rng, -2, 2);
+      }
+    }
+    q->active.resize(m);
+    for (int i = 0; i < m; ++i) q->active[i] = Uniform(&rng, 0, 1) < 0.7;
+    q->mu = std::pow(10.0, Uniform(&rng, -6, 0));
+    q->r_x = RandomVector(n, &rng);
+    q->r_lambda = RandomVector(m, &rng);
+  };
+  const SparseMatrix h_pattern_copy = p.hessian;
+  auto solver = MakeSolver(GetParam(), p);  // Created with all-zero values.
+  ASSERT_NE(solver, nullptr);
+  for (int call = 0; call < 5; ++call) {
+    SCOPED_TRACE(call);
+    randomize(&p);
+    ASSERT_EQ(p.hessian.nonZeros(), h_pattern_copy.nonZeros());
+    const KktStep step = SolveOrDie(solver.get(), p);
+    EXPECT_EQ(step.stats.regularization, 0.0);
+    EXPECT_LE(RelativeResidual(p, 0.0, step), 1e-13);
+    EXPECT_LE(RelativeError(step.Stacked(), ReferenceSolution(p, 0.0)), 1e-10);
+  }
+}
+
+TEST_P(KktSolverTest, ReportsErrors) {
+  KktProblem p = MakeProblem(LinSpaced(5, 1.0, 2.0), 2, 0.1, 100);
+  auto solver = MakeSolver(GetParam(), p);
+  ASSERT_NE(solver, nullptr);
+  Vector dx;
+  Vector dlambda;
+  KktSolveStats stats;
+  std::string error;
+
+  // A different pattern.
+  SparseMatrix pruned = p.jacobian;
+  pruned.coeffRef(0, 0) = 0.0;
+  pruned.prune(0.0);
+  EXPECT_FALSE(solver->Solve(p.hessian, pruned, p.active, p.mu, p.r_x,
+                             p.r_lambda, &dx, &dlambda, &stats, &error));
+  EXPECT_NE(error.find("pattern"), std::string::npos) << error;
+
+  error.clear();
+  EXPECT_FALSE(solver->Solve(p.hessian, p.jacobian, {true}, p.mu, p.r_x,
+                             p.r_lambda, &dx, &dlambda, &stats, &error));
+  EXPECT_FALSE(error.empty());
+
+  error.clear();
+  EXPECT_FALSE(solver->Solve(p.hessian, p.jacobian, p.active, 0.0, p.r_x,
+                             p.r_lambda, &dx, &dlambda, &stats, &error));
+  EXPECT_NE(error.find("mu"), std::string::npos) << error;
+
+  error.clear();
+  Vector bad_r_x = p.r_x;
+  bad_r_x[1] = std::nan("");
+  EXPECT_FALSE(solver->Solve(p.hessian, p.jacobian, p.active, p.mu, bad_r_x,
+                             p.r_lambda, &dx, &dlambda, &stats, &error));
+  EXPECT_NE(error.find("finite"), std::string::npos) << error;
+}
+
+TEST_P(KktSolverTest, FailsWhenMaxRegularizationIsTooSmall) {
+  Vector eigenvalues(5);
+  eigenvalues << -5.0, 1.0, 2.0, 3.0, 4.0;
+  KktProblem p = MakeProblem(eigenvalues, 2, 0.1, 110);
+  p.active.assign(2, false);
+  KktSolverOptions options;
+  options.max_regularization = 1.0;
+  auto solver = MakeSolver(GetParam(), p, options);
+  ASSERT_NE(solver, nullptr);
+  Vector dx;
+  Vector dlambda;
+  KktSolveStats stats;
+  std::string error;
+  EXPECT_FALSE(solver->Solve(p.hessian, p.jacobian, p.active, p.mu, p.r_x,
+                             p.r_lambda, &dx, &dlambda, &stats, &error));
+  EXPECT_NE(error.find("inertia"), std::string::npos) << error;
+  EXPECT_EQ(stats.num_factorizations, 6);  // 0, 1e-8, ..., 1.
+
+  // A failed solve leaves no state: the next one starts again from δ = 0.
+  const KktProblem definite = MakeProblem(LinSpaced(5, 1.0, 2.0), 2, 0.1, 111);
+  const KktStep step = SolveOrDie(solver.get(), definite);
+  EXPECT_EQ(step.stats.regularization, 0.0);
+  EXPECT_EQ(step.stats.num_factorizations, 1);
+}
+
+TEST(KktSolverCreateTest, RejectsBadInput) {
+  const KktProblem p = MakeProblem(LinSpaced(4, 1.0, 2.0), 2, 0.1, 120);
+  std::string error;
+  KktSolverOptions options;
+  options.type = LinearSolverType::AUTO;
+  EXPECT_EQ(KktSolver::Create(options, p.hessian, p.jacobian, &error),
+            nullptr);
+  EXPECT_FALSE(error.empty());
+
+  options.type = LinearSolverType::SPARSE_LDLT;
+  const SparseMatrix full = AllEntries(MatrixXd::Identity(4, 4));
+  SparseMatrix upper = full;
+  upper.coeffRef(0, 3) = 1.0;
+  error.clear();
+  EXPECT_EQ(KktSolver::Create(options, upper, p.jacobian, &error), nullptr);
+  EXPECT_NE(error.find("lower triangle"), std::string::npos) << error;
+
+  error.clear();
+  EXPECT_EQ(KktSolver::Create(options, p.hessian, SparseMatrix(2, 3), &error),
+            nullptr);
+  EXPECT_FALSE(error.empty());
+}
+
+// Banded n = 2000 problem, checked against the condensed (Schur complement)
+// system (H + J_AᵀJ_A/μ) dx = −(r_x + J_Aᵀ r_λ/μ), dλ = (J_A dx + r_λ)/μ,
+// solved independently with a sparse Cholesky.
+TEST(KktSolverSparseTest, LargeBandedProblem) {
+  const int n = 2000;
+  const int m = 500;
+  const int bandwidth = 3;
+  std::mt19937 rng(130);
+  std::vector<Eigen::Triplet<double>> h_triplets;
+  std::vector<Eigen::Triplet<double>> j_triplets;
+  for (int j = 0; j < n; ++j) {
+    h_triplets.emplace_back(j, j, 2 * bandwidth * 0.5 + Uniform(&rng, 0.1, 1));
+    for (int i = j + 1; i <= std::min(n - 1, j + bandwidth); ++i) {
+      h_triplets.emplace_back(i, j, Uniform(&rng, -0.5, 0.5));
+    }
+  }
+  for (int i = 0; i < m; ++i) {
+    for (int c : {4 * i, 4 * i + 1, (4 * i + 7) % n}) {
+      j_triplets.emplace_back(i, c, Uniform(&rng, -1, 1));
+    }
+  }
+  KktProblem p;
+  p.hessian = SparseMatrix(n, n);
+  p.hessian.setFromTriplets(h_triplets.begin(), h_triplets.end());
+  p.jacobian = SparseMatrix(m, n);
+  p.jacobian.setFromTriplets(j_triplets.begin(), j_triplets.end());
+  p.mu = 1e-4;
+
+  auto solver = MakeSolver(LinearSolverType::SPARSE_LDLT, p);
+  ASSERT_NE(solver, nullptr);
+  for (int call = 0; call < 2; ++call) {
+    SCOPED_TRACE(call);
+    p.active.resize(m);
+    for (int i = 0; i < m; ++i) p.active[i] = Uniform(&rng, 0, 1) < 0.8;
+    p.r_x = RandomVector(n, &rng);
+    p.r_lambda = RandomVector(m, &rng);
+    if (call == 1) {  // New values, same pattern.
+      for (int c = 0; c < n; ++c) {
+        for (SparseMatrix::InnerIterator it(p.jacobian, c); it; ++it) {
+          it.valueRef() *= Uniform(&rng, 0.5, 2.0);
+        }
+      }
+    }
+    const KktStep step = SolveOrDie(solver.get(), p);
+    EXPECT_EQ(step.stats.regularization, 0.0);
+    EXPECT_EQ(step.stats.num_factorizations, 1);
+
+    Vector mask(m);
+    for (int i = 0; i < m; ++i) mask[i] = p.active[i] ? 1.0 : 0.0;
+    const SparseMatrix j_a = mask.asDiagonal() * p.jacobian;
+    const SparseMatrix h_full =
+        SparseMatrix(p.hessian.selfadjointView<Eigen::Lower>());
+    const SparseMatrix condensed =
+        h_full + SparseMatrix(j_a.transpose() * j_a) / p.mu;
+    Eigen::SimplicialLLT<SparseMatrix> llt(condensed);
+    ASSERT_EQ(llt.info(), Eigen::Success);
+    const Vector dx = llt.solve(-(p.r_x + j_a.transpose() * p.r_lambda / p.mu));
+    const Vector dlambda = (j_a * dx + p.r_lambda) / p.mu;
+    EXPECT_LE(RelativeError(step.dx, dx), 1e-9);
+    EXPECT_LE(RelativeError(step.dlambda, dlambda), 1e-9);
+
+    const Vector rhs = p.Rhs();
+    Vector residual(n + m);
+    residual << h_full * step.dx + j_a.transpose() * step.dlambda + p.r_x,
+        j_a * step.dx - p.mu * step.dlambda + p.r_lambda;
+    EXPECT_LE(residual.lpNorm<Eigen::Infinity>(),
+              1e-12 * (1 + rhs.lpNorm<Eigen::Infinity>()));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Types, KktSolverTest,
+    ::testing::Values(LinearSolverType::DENSE_LDLT,
+                      LinearSolverType::SPARSE_LDLT),
+    [](const ::testing::TestParamInfo<LinearSolverType>& info) {
+      return std::string(ToString(info.param));
+    });
+
+}  // namespace
+}  // namespace proxnlp::internal
