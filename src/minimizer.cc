@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
-#include <cstdlib>
 
 #include "kkt_solver.h"
 #include "line_search_interpolation.h"
@@ -390,15 +389,6 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
     const double merit0 = Merit(evaluator_->cost(), c, lambda_, x_);
 
     Vector x_trial(x_.size()), lambda_trial(m_), c_trial;
-    if (getenv("PROXNLP_DEBUG_LS")) {
-      for (double eps : {1e-4, 1e-6, 1e-8}) {
-        double cost_e; Vector c_e; Vector st = eps * dx;
-        evaluator_->Plus(x_.data(), st.data(), x_trial.data());
-        evaluator_->EvaluateValues(x_trial.data(), &cost_e, &c_e, nullptr);
-        Vector l_e = lambda_ + eps * dlambda;
-        std::printf("   fd eps %g: %.8e vs D %.8e\n", eps, (Merit(cost_e, c_e, l_e, x_trial) - merit0) / eps, directional_derivative);
-      }
-    }
     double alpha = 1.0;
     double accepted_alpha = 0.0;
     double previous_alpha = -1.0, previous_phi = 0.0;
