@@ -48,6 +48,12 @@ namespace proxnlp {
 // size grows as N², so the Hessian costs O(N²) per operation of the functor:
 // meant for N up to a few tens.
 //
+// The Hessian is that of the code the functor runs, branch by branch. Code
+// that switches to a first-order expansion near a singular point gives the
+// Hessian of that expansion there: ceres::AngleAxisRotatePoint and
+// AngleAxisToRotationMatrix do so for θ² < ε, so at (near) zero rotation their
+// Hessian in the angle-axis vector is zero instead of the true curvature.
+//
 // kNumOutputs may be ceres::DYNAMIC, with the number of outputs given to the
 // constructor, as for Ceres. Parameter block sizes must be static.
 //
@@ -97,9 +103,11 @@ class AutoDiffFunction final
     Base::set_num_residuals(other.num_residuals());
   }
 
+  // Not copyable: it may own its functor.
   AutoDiffFunction(const AutoDiffFunction&) = delete;
   AutoDiffFunction& operator=(const AutoDiffFunction&) = delete;
 
+  // Deletes the functor if it was given with ceres::TAKE_OWNERSHIP.
   ~AutoDiffFunction() override {
     if (ownership_ == ceres::DO_NOT_TAKE_OWNERSHIP) {
       // Released, not deleted: the caller still owns the functor.

@@ -77,6 +77,7 @@ struct SecondOrderJet {
     return i <= j ? h[HessianIndex(i, j)] : h[HessianIndex(j, i)];
   }
 
+  // Compound assignments, with jets or doubles, as ceres::Jet offers them.
   SecondOrderJet& operator+=(const SecondOrderJet& g) {
     a += g.a;
     for (int i = 0; i < N; ++i) v[i] += g.v[i];
@@ -160,8 +161,8 @@ inline SecondOrderJet<N> ChainRule(const SecondOrderJet<N>& f, double value,
 template <int N>
 inline SecondOrderJet<N> ChainRule(const SecondOrderJet<N>& f,
                                    const SecondOrderJet<N>& g, double value,
-                                   double dx, double dy, double dxx,
-                                   double dxy, double dyy) {
+                                   double dx, double dy, double dxx, double dxy,
+                                   double dyy) {
   SecondOrderJet<N> r{typename SecondOrderJet<N>::Uninitialized()};
   r.a = value;
   for (int i = 0; i < N; ++i) r.v[i] = dx * f.v[i] + dy * g.v[i];
@@ -178,7 +179,8 @@ inline SecondOrderJet<N> ChainRule(const SecondOrderJet<N>& f,
 }
 
 // ---------------------------------------------------------------------------
-// Arithmetic.
+// Arithmetic: jet with jet, and jet with double on either side (the double is
+// a constant, so those overloads skip the Hessian update).
 
 template <int N>
 inline const SecondOrderJet<N>& operator+(const SecondOrderJet<N>& f) {
@@ -312,19 +314,19 @@ inline SecondOrderJet<N> operator/(double s, const SecondOrderJet<N>& g) {
 // ---------------------------------------------------------------------------
 // Comparisons: on values, as for ceres::Jet.
 
-#define PROXNLP_SECOND_ORDER_JET_COMPARISON(op)                          \
-  template <int N>                                                       \
-  inline bool operator op(const SecondOrderJet<N>& f,                    \
-                          const SecondOrderJet<N>& g) {                  \
-    return f.a op g.a;                                                   \
-  }                                                                      \
-  template <int N>                                                       \
-  inline bool operator op(const SecondOrderJet<N>& f, double s) {        \
-    return f.a op s;                                                     \
-  }                                                                      \
-  template <int N>                                                       \
-  inline bool operator op(double s, const SecondOrderJet<N>& f) {        \
-    return s op f.a;                                                     \
+#define PROXNLP_SECOND_ORDER_JET_COMPARISON(op)                   \
+  template <int N>                                                \
+  inline bool operator op(const SecondOrderJet<N>& f,             \
+                          const SecondOrderJet<N>& g) {           \
+    return f.a op g.a;                                            \
+  }                                                               \
+  template <int N>                                                \
+  inline bool operator op(const SecondOrderJet<N>& f, double s) { \
+    return f.a op s;                                              \
+  }                                                               \
+  template <int N>                                                \
+  inline bool operator op(double s, const SecondOrderJet<N>& f) { \
+    return s op f.a;                                              \
   }
 PROXNLP_SECOND_ORDER_JET_COMPARISON(<)   // NOLINT
 PROXNLP_SECOND_ORDER_JET_COMPARISON(<=)  // NOLINT
@@ -334,16 +336,17 @@ PROXNLP_SECOND_ORDER_JET_COMPARISON(==)  // NOLINT
 PROXNLP_SECOND_ORDER_JET_COMPARISON(!=)  // NOLINT
 #undef PROXNLP_SECOND_ORDER_JET_COMPARISON
 
-// Functions of two scalars get the three overloads Ceres code may call: both
-// jets, or one of them a double (converted to a constant jet).
-#define PROXNLP_SECOND_ORDER_JET_MIXED_BINARY(name)                        \
-  template <int N>                                                         \
-  inline auto name(const SecondOrderJet<N>& f, double g) {                 \
-    return name(f, SecondOrderJet<N>(g));                                  \
-  }                                                                        \
-  template <int N>                                                         \
-  inline auto name(double f, const SecondOrderJet<N>& g) {                 \
-    return name(SecondOrderJet<N>(f), g);                                  \
+// Functions of two scalars also accept a double for either argument (taken as
+// a constant jet), so that code mixing T and double compiles; ceres::Jet
+// offers this only for pow, fmax, fmin and fdim.
+#define PROXNLP_SECOND_ORDER_JET_MIXED_BINARY(name)        \
+  template <int N>                                         \
+  inline auto name(const SecondOrderJet<N>& f, double g) { \
+    return name(f, SecondOrderJet<N>(g));                  \
+  }                                                        \
+  template <int N>                                         \
+  inline auto name(double f, const SecondOrderJet<N>& g) { \
+    return name(SecondOrderJet<N>(f), g);                  \
   }
 
 // ---------------------------------------------------------------------------
@@ -391,19 +394,18 @@ inline bool IsNormal(const SecondOrderJet<N>& f) {
   return std::isnormal(f.a);
 }
 
-#define PROXNLP_SECOND_ORDER_JET_ORDERING(name)                         \
-  template <int N>                                                      \
-  inline bool name(const SecondOrderJet<N>& f,                          \
-                   const SecondOrderJet<N>& g) {                        \
-    return std::name(f.a, g.a);                                         \
-  }                                                                     \
-  template <int N>                                                      \
-  inline bool name(const SecondOrderJet<N>& f, double g) {              \
-    return std::name(f.a, g);                                           \
-  }                                                                     \
-  template <int N>                                                      \
-  inline bool name(double f, const SecondOrderJet<N>& g) {              \
-    return std::name(f, g.a);                                           \
+#define PROXNLP_SECOND_ORDER_JET_ORDERING(name)                              \
+  template <int N>                                                           \
+  inline bool name(const SecondOrderJet<N>& f, const SecondOrderJet<N>& g) { \
+    return std::name(f.a, g.a);                                              \
+  }                                                                          \
+  template <int N>                                                           \
+  inline bool name(const SecondOrderJet<N>& f, double g) {                   \
+    return std::name(f.a, g);                                                \
+  }                                                                          \
+  template <int N>                                                           \
+  inline bool name(double f, const SecondOrderJet<N>& g) {                   \
+    return std::name(f, g.a);                                                \
   }
 PROXNLP_SECOND_ORDER_JET_ORDERING(isless)
 PROXNLP_SECOND_ORDER_JET_ORDERING(isgreater)
@@ -832,6 +834,7 @@ inline SecondOrderJet<N> pow(const SecondOrderJet<N>& f,
 
 #undef PROXNLP_SECOND_ORDER_JET_MIXED_BINARY
 
+// Prints "[value ; gradient ; packed upper-triangular Hessian]".
 template <int N>
 inline std::ostream& operator<<(std::ostream& s, const SecondOrderJet<N>& f) {
   s << "[" << f.a << " ; ";
@@ -881,8 +884,8 @@ using proxnlp::internal::IsFinite;
 using proxnlp::internal::isfinite;
 using proxnlp::internal::isgreater;
 using proxnlp::internal::isgreaterequal;
-using proxnlp::internal::IsInfinite;
 using proxnlp::internal::isinf;
+using proxnlp::internal::IsInfinite;
 using proxnlp::internal::isless;
 using proxnlp::internal::islessequal;
 using proxnlp::internal::islessgreater;
