@@ -95,7 +95,8 @@ class PdalMinimizer {
 
   // From the evaluation at x_: s = c + μλ_e, λ⁺ = Π_N(s)/μ, active set.
   void UpdateShiftedConstraints() {
-    const Vector& c = evaluator_->constraints();
+    // A copy: line-search trials overwrite the evaluator's values.
+    const Vector c = evaluator_->constraints();
     shifted_ = c + mu_ * lambda_e_;
     ProjectOnNormalCone(shifted_, &normal_);
     lambda_plus_ = normal_ / mu_;
@@ -216,7 +217,8 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
 
   for (int iteration = 0; !done; ++iteration) {
     UpdateShiftedConstraints();
-    const Vector& c = evaluator_->constraints();
+    // A copy: line-search trials overwrite the evaluator's values.
+    const Vector c = evaluator_->constraints();
     const double violation = Violation(c);
     const double dual = InfNorm(LagrangianGradient(lambda_plus_));
     Vector projected;
