@@ -5,3 +5,12 @@ foreach(example hello_constraint hs071 pose_graph_sphere)
     target_link_libraries(${example} PRIVATE proxnlp)
   endif()
 endforeach()
+
+# pose_graph_sphere: gflags for its command line; ctest runs a small synthetic
+# graph (the default graph has 1000 poses).
+if(TARGET pose_graph_sphere)
+  find_package(gflags REQUIRED)
+  target_link_libraries(pose_graph_sphere PRIVATE gflags)
+  add_test(NAME example_pose_graph_sphere
+    COMMAND pose_graph_sphere --max_poses=300)
+endif()

@@ -427,7 +427,7 @@ class DenseKktSolver final : public KktSolverBase {
     ldlt_.compute(matrix_);
     if (ldlt_.info() != Eigen::Success) return false;
     // LDLT factors P K Pᵀ = L D Lᵀ.
-    *pivots = ldlt_.transpositionsP().transpose() * ldlt_.vectorD();
+    *pivots = ldlt_.transpositionsP() * ldlt_.vectorD();
     return true;
   }
 

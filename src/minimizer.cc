@@ -95,8 +95,7 @@ class PdalMinimizer {
 
   // From the evaluation at x_: s = c + μλ_e, λ⁺ = Π_N(s)/μ, active set.
   void UpdateShiftedConstraints() {
-    // A copy: line-search trials overwrite the evaluator's values.
-    const Vector c = evaluator_->constraints();
+    const Vector& c = evaluator_->constraints();
     shifted_ = c + mu_ * lambda_e_;
     ProjectOnNormalCone(shifted_, &normal_);
     lambda_plus_ = normal_ / mu_;

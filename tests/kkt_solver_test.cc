@@ -16,6 +16,7 @@ namespace proxnlp::internal {
 namespace {
 
 using Eigen::MatrixXd;
+using Eigen::Vector3d;
 
 // One instance of the KKT system, with H given densely (symmetric) so that
 // references can be computed independently of the solver's assembly.
@@ -173,6 +174,11 @@ KktStep SolveOrDie(KktSolver* solver, const KktProblem& p) {
   EXPECT_TRUE(ok) << error;
   EXPECT_EQ(step.dx.size(), p.n());
   EXPECT_EQ(step.dlambda.size(), p.m());
+  if (!ok) {
+    // Keep the caller's checks failing instead of reading out of bounds.
+    step.dx = Vector::Constant(p.n(), std::nan(""));
+    step.dlambda = Vector::Constant(p.m(), std::nan(""));
+  }
   return step;
 }
 
@@ -416,6 +422,56 @@ TEST_P(KktSolverTest, HessianPatternWithoutSomeDiagonalEntries) {
   EXPECT_EQ(step.stats.num_factorizations, 2);
   EXPECT_LE(RelativeResidual(p, 1e-8, step), 1e-13);
   EXPECT_NEAR(step.dx[0], -p.r_x[0] / 1e-8, 1e-12 * std::abs(p.r_x[0] / 1e-8));
+}
+
+// Pivots are judged against the scale of their own row of K, so a badly
+// scaled but nonsingular matrix keeps δ = 0. The factorisations reorder the
+// rows (the dense one by diagonal pivoting, the sparse one by AMD on the
+// pattern), and a pivot compared with another row's scale would look like
+// rounding error. Here every stored off-diagonal value is zero, so the
+// pivots are exactly the diagonal, spread over 14 orders of magnitude,
+// while the random pattern scrambles the sparse ordering.
+TEST_P(KktSolverTest, BadlyScaledSystemIsNotMistakenForSingular) {
+  const int n = 30;
+  const int m = 10;
+  std::mt19937 rng(75);
+  std::vector<Eigen::Triplet<double>> h_triplets;
+  std::vector<Eigen::Triplet<double>> j_triplets;
+  Vector diagonal(n);
+  for (int j = 0; j < n; ++j) {
+    diagonal[j] = std::pow(10.0, Uniform(&rng, -7, 7));
+    h_triplets.emplace_back(j, j, diagonal[j]);
+    for (int i = j + 1; i < n; ++i) {
+      if (Uniform(&rng, 0, 1) < 0.1) h_triplets.emplace_back(i, j, 0.0);
+    }
+    for (int i = 0; i < m; ++i) {
+      if (Uniform(&rng, 0, 1) < 0.1) j_triplets.emplace_back(i, j, 0.0);
+    }
+  }
+  KktProblem p;
+  p.hessian = SparseMatrix(n, n);
+  p.hessian.setFromTriplets(h_triplets.begin(), h_triplets.end());
+  p.jacobian = SparseMatrix(m, n);
+  p.jacobian.setFromTriplets(j_triplets.begin(), j_triplets.end());
+  p.active.resize(m);
+  for (int i = 0; i < m; ++i) p.active[i] = i % 2 == 0;
+  // Decoupled rows are exact whatever μ, even far below the H scale.
+  p.mu = 1e-15;
+  p.r_x = RandomVector(n, &rng);
+  p.r_lambda = RandomVector(m, &rng);
+  auto solver = MakeSolver(GetParam(), p);
+  ASSERT_NE(solver, nullptr);
+  const KktStep step = SolveOrDie(solver.get(), p);
+  EXPECT_EQ(step.stats.regularization, 0.0);
+  EXPECT_EQ(step.stats.num_factorizations, 1);
+  for (int j = 0; j < n; ++j) {
+    EXPECT_NEAR(step.dx[j], -p.r_x[j] / diagonal[j],
+                1e-15 * std::abs(p.r_x[j] / diagonal[j]));
+  }
+  for (int i = 0; i < m; ++i) {
+    EXPECT_NEAR(step.dlambda[i], p.r_lambda[i] / p.mu,
+                1e-15 * std::abs(p.r_lambda[i] / p.mu));
+  }
 }
 
 // H indefinite but positive definite on the null space of the (active)

@@ -13,16 +13,13 @@
 
 #include "ceres/problem.h"
 #include "ceres/sized_cost_function.h"
-#include "proxnlp/problem.h"
-#include "proxnlp/second_order_function.h"
-#include "proxnlp/solver.h"
-#include "proxnlp/types.h"
+#include "proxnlp/proxnlp.h"
 
 namespace {
 
 constexpr double kTarget[2] = {3.0, 4.0};
 
-// r(x) = x − a, a Ceres residual block.
+// r(x) = x − a, a hand-written Ceres residual block.
 class DistanceToTarget final : public ceres::SizedCostFunction<2, 2> {
  public:
   bool Evaluate(double const* const* parameters, double* residuals,
@@ -41,29 +38,13 @@ class DistanceToTarget final : public ceres::SizedCostFunction<2, 2> {
   }
 };
 
-// c(x) = ‖x‖² − 1, with its Hessian 2I so that the solver gets exact
-// curvature from the constraint.
-class OnUnitCircle final : public ceres::SizedCostFunction<1, 2>,
-                           public proxnlp::SecondOrderFunction {
- public:
-  bool Evaluate(double const* const* parameters, double* residuals,
-                double** jacobians) const override {
-    const double* x = parameters[0];
-    residuals[0] = x[0] * x[0] + x[1] * x[1] - 1.0;
-    if (jacobians != nullptr && jacobians[0] != nullptr) {
-      jacobians[0][0] = 2.0 * x[0];
-      jacobians[0][1] = 2.0 * x[1];
-    }
-    return true;
-  }
-
-  bool EvaluateWeightedHessian(double const* const* /*parameters*/,
-                               const double* weights,
-                               double* hessian) const override {
-    hessian[0] = 2.0 * weights[0];
-    hessian[1] = 0.0;
-    hessian[2] = 0.0;
-    hessian[3] = 2.0 * weights[0];
+// c(x) = ‖x‖² − 1, an ordinary Ceres functor. Through AutoDiffFunction the
+// solver also gets its exact Hessian, which needs the installed
+// proxnlp/internal/ headers.
+struct OnUnitCircle {
+  template <typename T>
+  bool operator()(const T* x, T* c) const {
+    c[0] = x[0] * x[0] + x[1] * x[1] - T(1.0);
     return true;
   }
 };
@@ -77,7 +58,9 @@ int main() {
   ceres_problem.AddResidualBlock(new DistanceToTarget, nullptr, x);
   proxnlp::Problem problem(&ceres_problem);
   const proxnlp::ConstraintBlockId circle =
-      problem.AddEqualityConstraintBlock(new OnUnitCircle, x);
+      problem.AddEqualityConstraintBlock(
+          new proxnlp::AutoDiffFunction<OnUnitCircle, 1, 2>(new OnUnitCircle),
+          x);
   if (circle == nullptr) {
     std::fprintf(stderr, "AddEqualityConstraintBlock rejected the block\n");
     return 1;
