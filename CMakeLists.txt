@@ -105,5 +105,7 @@ if(PROXNLP_BUILD_TESTS)
       -DGENERATOR=${CMAKE_GENERATOR}
       -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
       -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/packaging/run_packaging_test.cmake)
-  set_tests_properties(packaging PROPERTIES TIMEOUT 600)
+  # A high cost makes ctest -j start it first, alongside the unit tests,
+  # instead of last on its own.
+  set_tests_properties(packaging PROPERTIES TIMEOUT 600 COST 1000)
 endif()

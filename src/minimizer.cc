@@ -406,9 +406,15 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
         phi = Merit(cost_trial, c_trial, lambda_trial, x_trial);
       }
       const bool finite = std::isfinite(phi);
+      // Near a solution the decrease is below the rounding error of the
+      // merit itself; a test without this slack rejects good steps there.
+      const double rounding_slack =
+          10.0 * std::numeric_limits<double>::epsilon() * std::abs(merit0);
       if (finite && (directional_derivative >= 0.0 ||
-                     phi <= merit0 + options_.armijo_c1 * alpha *
-                                         directional_derivative)) {
+                     phi <= merit0 +
+                                options_.armijo_c1 * alpha *
+                                    directional_derivative +
+                                rounding_slack)) {
         accepted_alpha = alpha;
         break;
       }
