@@ -7,9 +7,9 @@
 // copy values into their matrix, factor it for a given δ and apply the
 // inverse.
 //
-// Choice of the refinement target. The header of this unit and DESIGN §3
-// first proposed refining against the unregularised K(0). We refine against
-// K(δ), the matrix actually factored, because:
+// Choice of the refinement target. DESIGN §3 proposes refining against the
+// unregularised K(0). We refine against K(δ), the matrix actually factored,
+// because:
 //  * when δ = 0 had the right inertia the two coincide;
 //  * when δ = 0 was tried and rejected, K(0) is singular or has the wrong
 //    inertia; its solution is a saddle or ascent direction (or undefined),
@@ -22,12 +22,12 @@
 // factorisation, which matters because SPARSE_LDLT does not pivot and
 // K(δ) with the right inertia need not be quasi-definite.
 
+#include "kkt_solver.h"
+
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <memory>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "Eigen/Cholesky"
@@ -35,7 +35,6 @@
 #include "Eigen/OrderingMethods"
 #include "Eigen/SparseCholesky"
 #include "Eigen/SparseCore"
-#include "kkt_solver.h"
 
 namespace proxnlp::internal {
 namespace {
@@ -297,12 +296,11 @@ class KktSolverBase : public KktSolver {
       }
       trial = trial == 0.0 ? options_.min_regularization : trial * growth;
     }
-    *error =
-        "KktSolver: no regularization up to max_regularization = " +
-        std::to_string(options_.max_regularization) +
-        " gives a factorisation with the right inertia; at the largest "
-        "regularization tried, " +
-        last_outcome + ".";
+    *error = "KktSolver: no regularization up to max_regularization = " +
+             std::to_string(options_.max_regularization) +
+             " gives a factorisation with the right inertia; at the largest "
+             "regularization tried, " +
+             last_outcome + ".";
     return false;
   }
 
@@ -316,8 +314,7 @@ class KktSolverBase : public KktSolver {
   void CountInertia(double delta, const Vector& pivots, int* num_positive,
                     int* num_negative, int* num_zero) const {
     for (int i = 0; i < n_ + m_; ++i) {
-      const double diagonal =
-          i < n_ ? hessian_diagonal_[i] + delta : -mu_;
+      const double diagonal = i < n_ ? hessian_diagonal_[i] + delta : -mu_;
       const double scale =
           std::max(off_diagonal_row_max_[i], std::abs(diagonal));
       const double d = pivots[i];
@@ -405,8 +402,7 @@ class DenseKktSolver final : public KktSolverBase {
         ldlt_(n() + m()) {}
 
  private:
-  void AssembleValues(const SparseMatrix& hessian,
-                      const SparseMatrix& jacobian,
+  void AssembleValues(const SparseMatrix& hessian, const SparseMatrix& jacobian,
                       const std::vector<bool>& active, double mu) override {
     // Only the lower triangle is read by Eigen::LDLT<..., Lower>.
     matrix_.setZero();
@@ -422,12 +418,11 @@ class DenseKktSolver final : public KktSolverBase {
   }
 
   bool Factorize(double delta, Vector* pivots) override {
-    matrix_.diagonal().head(n()) =
-        hessian_diagonal().array() + delta;
+    matrix_.diagonal().head(n()) = hessian_diagonal().array() + delta;
     ldlt_.compute(matrix_);
     if (ldlt_.info() != Eigen::Success) return false;
     // LDLT factors P K Pᵀ = L D Lᵀ.
-    *pivots = ldlt_.transpositionsP() * ldlt_.vectorD();
+    *pivots = ldlt_.transpositionsP().transpose() * ldlt_.vectorD();
     return true;
   }
 
@@ -459,8 +454,7 @@ class SparseKktSolver final : public KktSolverBase {
  private:
   // Lays out each column j < n of K as [diagonal if H lacks it, H(:, j)
   // lower entries, J(:, j) shifted by n]; column n + i holds only −μ.
-  void BuildPattern(const SparseMatrix& hessian,
-                    const SparseMatrix& jacobian) {
+  void BuildPattern(const SparseMatrix& hessian, const SparseMatrix& jacobian) {
     const int size = n() + m();
     int num_nonzeros = m() + static_cast<int>(jacobian.nonZeros());
     for (int j = 0; j < n(); ++j) {
@@ -507,12 +501,11 @@ class SparseKktSolver final : public KktSolverBase {
     std::fill_n(matrix_.valuePtr(), num_nonzeros, 0.0);
   }
 
-  void AssembleValues(const SparseMatrix& hessian,
-                      const SparseMatrix& jacobian,
+  void AssembleValues(const SparseMatrix& hessian, const SparseMatrix& jacobian,
                       const std::vector<bool>& active, double mu) override {
+    // The primal diagonal is (re)written by Factorize, from
+    // hessian_diagonal() (0 where H's pattern lacks the entry).
     double* values = matrix_.valuePtr();
-    // Positions not written below (a diagonal H lacks) must read 0.
-    for (int j = 0; j < n(); ++j) values[diagonal_position_[j]] = 0.0;
     int k = 0;
     for (int j = 0; j < n(); ++j) {
       for (SparseMatrix::InnerIterator it(hessian, j); it; ++it) {
@@ -562,8 +555,7 @@ bool ValidateOptions(const KktSolverOptions& options, std::string* error) {
   }
   if (!(options.min_regularization > 0.0) ||
       !(options.max_regularization >= options.min_regularization)) {
-    *error =
-        "KktSolver: need 0 < min_regularization <= max_regularization.";
+    *error = "KktSolver: need 0 < min_regularization <= max_regularization.";
     return false;
   }
   if (!(options.regularization_increase_factor > 1.0) ||
@@ -590,25 +582,27 @@ std::unique_ptr<KktSolver> KktSolver::Create(const KktSolverOptions& options,
                                              std::string* error) {
   if (!ValidateOptions(options, error)) return nullptr;
   if (hessian.rows() != hessian.cols() || jacobian.cols() != hessian.cols()) {
-    *error = "KktSolver: expected a square Hessian and a Jacobian with as "
-             "many columns, got " +
-             std::to_string(hessian.rows()) + "x" +
-             std::to_string(hessian.cols()) + " and " +
-             std::to_string(jacobian.rows()) + "x" +
-             std::to_string(jacobian.cols()) + ".";
+    *error =
+        "KktSolver: expected a square Hessian and a Jacobian with as "
+        "many columns, got " +
+        std::to_string(hessian.rows()) + "x" + std::to_string(hessian.cols()) +
+        " and " + std::to_string(jacobian.rows()) + "x" +
+        std::to_string(jacobian.cols()) + ".";
     return nullptr;
   }
   if (!HasSortedColumns(hessian) || !HasSortedColumns(jacobian)) {
-    *error = "KktSolver: the Hessian and Jacobian must not have duplicate "
-             "entries (row indices must increase within each column).";
+    *error =
+        "KktSolver: the Hessian and Jacobian must not have duplicate "
+        "entries (row indices must increase within each column).";
     return nullptr;
   }
   for (int j = 0; j < hessian.cols(); ++j) {
     for (SparseMatrix::InnerIterator it(hessian, j); it; ++it) {
       if (it.row() < j) {
-        *error = "KktSolver: the Hessian must hold only its lower triangle; "
-                 "found entry (" +
-                 std::to_string(it.row()) + ", " + std::to_string(j) + ").";
+        *error =
+            "KktSolver: the Hessian must hold only its lower triangle; "
+            "found entry (" +
+            std::to_string(it.row()) + ", " + std::to_string(j) + ").";
         return nullptr;
       }
     }

@@ -194,7 +194,8 @@ TEST_P(KktSolverTest, SpdHessianSolvesExactlyWithoutRegularization) {
     EXPECT_EQ(step.stats.regularization, 0.0);
     EXPECT_EQ(step.stats.num_factorizations, 1);
     EXPECT_LE(RelativeResidual(p, 0.0, step), 1e-14);
-    EXPECT_LE(step.stats.residual_norm, 1e-14 * (1 + p.Rhs().lpNorm<Eigen::Infinity>()));
+    EXPECT_LE(step.stats.residual_norm,
+              1e-14 * (1 + p.Rhs().lpNorm<Eigen::Infinity>()));
     // The reported residual is the true one (up to rounding in the product).
     const double true_residual =
         (DenseKkt(p, 0.0) * step.Stacked() + p.Rhs()).lpNorm<Eigen::Infinity>();
@@ -206,8 +207,8 @@ TEST_P(KktSolverTest, SpdHessianSolvesExactlyWithoutRegularization) {
 TEST(KktSolverCrossTest, DenseAndSparseAgree) {
   for (unsigned seed = 10; seed < 20; ++seed) {
     SCOPED_TRACE(seed);
-    KktProblem p = MakeProblem(LinSpaced(6 + seed % 3, 0.1, 10.0),
-                               3 + seed % 2, 0.01, seed);
+    KktProblem p = MakeProblem(LinSpaced(6 + seed % 3, 0.1, 10.0), 3 + seed % 2,
+                               0.01, seed);
     p.active[1] = false;
     auto dense = MakeSolver(LinearSolverType::DENSE_LDLT, p);
     auto sparse = MakeSolver(LinearSolverType::SPARSE_LDLT, p);
@@ -384,6 +385,29 @@ TEST_P(KktSolverTest, SingularHessianWithoutConstraintsGetsMinRegularization) {
   EXPECT_LE(RelativeResidual(p, 1e-8, step), 1e-12);
 }
 
+// A positive pivot of rounding-error size relative to its row means a
+// numerically singular matrix: it must count as zero, not as positive.
+TEST_P(KktSolverTest, NearlySingularHessianIsRegularized) {
+  const std::vector<Eigen::Triplet<double>> triplets = {
+      {0, 0, 1.0}, {1, 0, 1.0}, {1, 1, 1.0 + 1e-14}, {2, 2, 2.0}};
+  KktProblem p;
+  p.hessian = SparseMatrix(3, 3);
+  p.hessian.setFromTriplets(triplets.begin(), triplets.end());
+  p.jacobian = SparseMatrix(1, 3);
+  p.jacobian.insert(0, 2) = 1.0;
+  p.active = {true};
+  p.mu = 0.1;
+  p.r_x = Vector3d(1.0, 1.0, -1.0);
+  p.r_lambda = Vector::Constant(1, 0.5);
+  auto solver = MakeSolver(GetParam(), p);
+  ASSERT_NE(solver, nullptr);
+  const KktStep step = SolveOrDie(solver.get(), p);
+  EXPECT_EQ(step.stats.regularization, 1e-8);
+  EXPECT_EQ(step.stats.num_factorizations, 2);
+  EXPECT_LE(RelativeResidual(p, 1e-8, step), 1e-13);
+  EXPECT_LE(step.dx.lpNorm<Eigen::Infinity>(), 10.0);
+}
+
 // H = diag(0, 2, 3, 4) with the (0, 0) entry absent from the pattern: the
 // sparse solver must still store the δ diagonal there.
 TEST_P(KktSolverTest, HessianPatternWithoutSomeDiagonalEntries) {
@@ -429,7 +453,7 @@ TEST_P(KktSolverTest, HessianPatternWithoutSomeDiagonalEntries) {
 // rows (the dense one by diagonal pivoting, the sparse one by AMD on the
 // pattern), and a pivot compared with another row's scale would look like
 // rounding error. Here every stored off-diagonal value is zero, so the
-// pivots are exactly the diagonal, spread over 14 orders of magnitude,
+// pivots are exactly the diagonal, spread over 60 orders of magnitude,
 // while the random pattern scrambles the sparse ordering.
 TEST_P(KktSolverTest, BadlyScaledSystemIsNotMistakenForSingular) {
   const int n = 30;
@@ -439,7 +463,7 @@ TEST_P(KktSolverTest, BadlyScaledSystemIsNotMistakenForSingular) {
   std::vector<Eigen::Triplet<double>> j_triplets;
   Vector diagonal(n);
   for (int j = 0; j < n; ++j) {
-    diagonal[j] = std::pow(10.0, Uniform(&rng, -7, 7));
+    diagonal[j] = std::pow(10.0, Uniform(&rng, -30, 30));
     h_triplets.emplace_back(j, j, diagonal[j]);
     for (int i = j + 1; i < n; ++i) {
       if (Uniform(&rng, 0, 1) < 0.1) h_triplets.emplace_back(i, j, 0.0);
@@ -495,8 +519,7 @@ TEST_P(KktSolverTest, ConstraintsCanSupplyTheMissingCurvature) {
     j.row(1) = q.col(1).transpose();
     j.row(2) = RandomMatrix(1, n, &rng);
     KktProblem p;
-    p.hessian =
-        LowerTriangle(q * eigenvalues.asDiagonal() * q.transpose());
+    p.hessian = LowerTriangle(q * eigenvalues.asDiagonal() * q.transpose());
     p.jacobian = AllEntries(j);
     p.active.assign(m, true);
     p.mu = 1e-6;
@@ -568,8 +591,8 @@ TEST_P(KktSolverTest, ValuesChangeBetweenCallsWithTheSamePattern) {
     for (int c = 0; c < n; ++c) {
       for (SparseMatrix::InnerIterator it(q->hessian, c); it; ++it) {
         if (it.row() == c) continue;
-        it.valueRef() = Uniform(&rng, 0, 1) < 1.0 / 3 ? 0.0
-                                                      : Uniform(&rng, -1, 1);
+        it.valueRef() =
+            Uniform(&rng, 0, 1) < 1.0 / 3 ? 0.0 : Uniform(&rng, -1, 1);
         off_sums[c] += std::abs(it.value());
         off_sums[it.row()] += std::abs(it.value());
       }
@@ -577,8 +600,8 @@ TEST_P(KktSolverTest, ValuesChangeBetweenCallsWithTheSamePattern) {
     for (int c = 0; c < n; ++c) {
       q->hessian.coeffRef(c, c) = off_sums[c] + Uniform(&rng, 0.1, 1.0);
       for (SparseMatrix::InnerIterator it(q->jacobian, c); it; ++it) {
-        it.valueRef() = Uniform(&rng, 0, 1) < 1.0 / 3 ? 0.0
-                                                      : Uniform(&rng, -2, 2);
+        it.valueRef() =
+            Uniform(&rng, 0, 1) < 1.0 / 3 ? 0.0 : Uniform(&rng, -2, 2);
       }
     }
     q->active.resize(m);
@@ -666,8 +689,7 @@ TEST(KktSolverCreateTest, RejectsBadInput) {
   std::string error;
   KktSolverOptions options;
   options.type = LinearSolverType::AUTO;
-  EXPECT_EQ(KktSolver::Create(options, p.hessian, p.jacobian, &error),
-            nullptr);
+  EXPECT_EQ(KktSolver::Create(options, p.hessian, p.jacobian, &error), nullptr);
   EXPECT_FALSE(error.empty());
 
   options.type = LinearSolverType::SPARSE_LDLT;
@@ -758,8 +780,8 @@ INSTANTIATE_TEST_SUITE_P(
     Types, KktSolverTest,
     ::testing::Values(LinearSolverType::DENSE_LDLT,
                       LinearSolverType::SPARSE_LDLT),
-    [](const ::testing::TestParamInfo<LinearSolverType>& info) {
-      return std::string(ToString(info.param));
+    [](const ::testing::TestParamInfo<LinearSolverType>& param_info) {
+      return std::string(ToString(param_info.param));
     });
 
 }  // namespace
