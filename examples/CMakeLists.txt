@@ -6,6 +6,9 @@ foreach(example hello_constraint hs071 pose_graph_sphere)
   endif()
 endforeach()
 
+add_test(NAME example_hello_constraint COMMAND hello_constraint)
+add_test(NAME example_hs071 COMMAND hs071)
+
 # pose_graph_sphere: gflags for its command line; ctest runs a small synthetic
 # graph (the default graph has 1000 poses).
 if(TARGET pose_graph_sphere)

@@ -19,8 +19,8 @@ const ceres::Problem* Problem::objective() const { return impl_->objective(); }
 ConstraintBlockId Problem::AddConstraintBlock(
     ceres::CostFunction* function, ConstraintSet* set,
     const std::vector<double*>& parameter_blocks) {
-  return impl_->AddConstraintBlock(function, set,
-                                   /*owns_set=*/false, parameter_blocks);
+  return impl_->AddConstraintBlock(function, set, impl_->owns_user_sets(),
+                                   parameter_blocks);
 }
 
 ConstraintBlockId Problem::AddEqualityConstraintBlock(

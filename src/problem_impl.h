@@ -74,6 +74,11 @@ class ProblemImpl {
   ObjectiveTerm* AddObjectiveTerm(ceres::CostFunction* function,
                                   const std::vector<double*>& blocks);
 
+  // Whether sets passed by the user (not the shorthands' own) are owned.
+  bool owns_user_sets() const {
+    return options_.constraint_set_ownership == ceres::TAKE_OWNERSHIP;
+  }
+
   // Null when `id` is not a block of this problem.
   ConstraintBlock* FindConstraintBlock(ConstraintBlockId id) const;
 

@@ -108,6 +108,12 @@ class ProgramBuilder {
   bool AddParameters(const std::vector<double*>& blocks, FunctionBlock* block,
                      std::string* error) {
     for (double* values : blocks) {
+      if (!objective_->HasParameterBlock(values)) {
+        *error = block->name +
+                 ": a parameter block was removed from the ceres::Problem "
+                 "after the block was added";
+        return false;
+      }
       FunctionParameter parameter;
       parameter.size = objective_->ParameterBlockSize(values);
       int variable = -1;

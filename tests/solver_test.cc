@@ -1,0 +1,1111 @@
+// System tests of proxnlp::Solve: problems with independently known
+// solutions (closed forms, direct KKT solves, ceres::Solve, finite-difference
+// KKT checks), and the termination outcomes.
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "Eigen/Dense"
+#include "ceres/ceres.h"
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+#include "proxnlp/proxnlp.h"
+
+namespace proxnlp {
+namespace {
+
+using ::testing::HasSubstr;
+
+// --- HS71 --------------------------------------------------------------------
+//
+//   min  x1 x4 (x1 + x2 + x3) + x3
+//   s.t. 25 − x1 x2 x3 x4 ≤ 0,   x1² + x2² + x3² + x4² − 40 = 0,
+//        1 ≤ xi ≤ 5.
+
+constexpr double kHs71OptimalCost = 17.0140172891519;
+
+struct Hs71Objective {
+  template <typename T>
+  bool operator()(const T* x, T* f) const {
+    f[0] = x[0] * x[3] * (x[0] + x[1] + x[2]) + x[2];
+    return true;
+  }
+};
+
+struct Hs71Inequality {
+  template <typename T>
+  bool operator()(const T* x, T* c) const {
+    c[0] = T(25.0) - x[0] * x[1] * x[2] * x[3];
+    return true;
+  }
+};
+
+struct Hs71Equality {
+  template <typename T>
+  bool operator()(const T* x, T* c) const {
+    c[0] = x[0] * x[0] + x[1] * x[1] + x[2] * x[2] + x[3] * x[3] - T(40.0);
+    return true;
+  }
+};
+
+// The bounds 1 ≤ x ≤ 5 written as a constraint block (identity in a BoxSet),
+// so that every multiplier of the problem is visible to Get/SetMultipliers.
+struct Identity4 {
+  template <typename T>
+  bool operator()(const T* x, T* c) const {
+    for (int i = 0; i < 4; ++i) c[i] = x[i];
+    return true;
+  }
+};
+
+// HS71 built in place (Problem is not copyable). With `bounds_as_block`, the
+// bounds are a BoxSet constraint block instead of parameter bounds.
+struct Hs71 {
+  explicit Hs71(const double (&x0)[4], bool bounds_as_block = false) {
+    std::copy(x0, x0 + 4, x);
+    problem.AddObjectiveTerm(
+        new AutoDiffFunction<Hs71Objective, 1, 4>(new Hs71Objective), x);
+    inequality = problem.AddInequalityConstraintBlock(
+        new AutoDiffFunction<Hs71Inequality, 1, 4>(new Hs71Inequality), x);
+    equality = problem.AddEqualityConstraintBlock(
+        new AutoDiffFunction<Hs71Equality, 1, 4>(new Hs71Equality), x);
+    if (bounds_as_block) {
+      bounds = problem.AddConstraintBlock(
+          new AutoDiffFunction<Identity4, 4, 4>(new Identity4),
+          new BoxSet({1, 1, 1, 1}, {5, 5, 5, 5}), x);
+    } else {
+      for (int i = 0; i < 4; ++i) {
+        problem.objective()->SetParameterLowerBound(x, i, 1.0);
+        problem.objective()->SetParameterUpperBound(x, i, 5.0);
+      }
+    }
+  }
+
+  double x[4];
+  Problem problem;
+  ConstraintBlockId inequality = nullptr;
+  ConstraintBlockId equality = nullptr;
+  ConstraintBlockId bounds = nullptr;
+};
+
+constexpr double kHs71Start[4] = {1.0, 5.0, 5.0, 1.0};
+
+// Records every IterationSummary the solver reports.
+class Recorder : public IterationCallback {
+ public:
+  CallbackReturnType operator()(const IterationSummary& summary) override {
+    rows.push_back(summary);
+    return ceres::SOLVER_CONTINUE;
+  }
+  std::vector<IterationSummary> rows;
+};
+
+// Returns `answer` from iteration `at_iteration` on.
+class StopAt : public IterationCallback {
+ public:
+  StopAt(int at_iteration, CallbackReturnType answer)
+      : at_iteration_(at_iteration), answer_(answer) {}
+  CallbackReturnType operator()(const IterationSummary& summary) override {
+    ++num_calls;
+    return summary.iteration >= at_iteration_ ? answer_
+                                              : ceres::SOLVER_CONTINUE;
+  }
+  int num_calls = 0;
+
+ private:
+  int at_iteration_;
+  CallbackReturnType answer_;
+};
+
+// Tolerances well below the 1e-8 to which answers are checked.
+Solver::Options TightOptions() {
+  constexpr double kTolerance = 1e-10;
+  Solver::Options options;
+  options.primal_tolerance = kTolerance;
+  options.dual_tolerance = kTolerance;
+  return options;
+}
+
+TEST(SolverTest, Hs71ConvergesToKnownSolutionWithKktMultipliers) {
+  Hs71 hs71(kHs71Start);
+  Solver::Summary summary;
+  Solve(TightOptions(), &hs71.problem, &summary);
+  ASSERT_EQ(summary.termination_type, TerminationType::CONVERGENCE)
+      << summary.FullReport();
+  const double* x = hs71.x;
+  EXPECT_NEAR(summary.final_cost, kHs71OptimalCost, 1e-8);
+  EXPECT_NEAR(x[0], 1.0, 1e-8);
+  EXPECT_NEAR(x[1], 4.7429996, 1e-6);
+  EXPECT_NEAR(x[2], 3.8211499, 1e-6);
+  EXPECT_NEAR(x[3], 1.3794082, 1e-6);
+  const double f = x[0] * x[3] * (x[0] + x[1] + x[2]) + x[2];
+  EXPECT_NEAR(f, kHs71OptimalCost, 1e-8);
+
+  // Feasibility.
+  const double product = x[0] * x[1] * x[2] * x[3];
+  const double sum_of_squares =
+      x[0] * x[0] + x[1] * x[1] + x[2] * x[2] + x[3] * x[3];
+  EXPECT_LE(25.0 - product, 1e-8);
+  EXPECT_NEAR(sum_of_squares, 40.0, 1e-8);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_GE(x[i], 1.0 - 1e-8);
+    EXPECT_LE(x[i], 5.0 + 1e-8);
+  }
+  EXPECT_LE(summary.primal_infeasibility, 1e-8);
+
+  // Independent multipliers: stationarity ∇f + λ_g ∇g + λ_h ∇h + ν e_1 = 0
+  // from the analytic gradients at the solution (x1 = 1 is the only active
+  // bound), solved in least squares; the residual must vanish too.
+  Eigen::Vector4d grad_f(x[3] * (2 * x[0] + x[1] + x[2]), x[0] * x[3],
+                         x[0] * x[3] + 1.0, x[0] * (x[0] + x[1] + x[2]));
+  Eigen::Vector4d grad_g(-x[1] * x[2] * x[3], -x[0] * x[2] * x[3],
+                         -x[0] * x[1] * x[3], -x[0] * x[1] * x[2]);
+  Eigen::Vector4d grad_h(2 * x[0], 2 * x[1], 2 * x[2], 2 * x[3]);
+  Eigen::Matrix<double, 4, 3> a;
+  a << grad_g, grad_h, Eigen::Vector4d::UnitX();
+  const Eigen::Vector3d y = a.colPivHouseholderQr().solve(-grad_f);
+  EXPECT_LE((a * y + grad_f).norm(), 1e-7);
+  EXPECT_LT(y[2], 0.0);                 // active lower bound: ν ≤ 0
+  EXPECT_NEAR(y[0], 0.55229366, 1e-7);  // c ≤ 0 active: λ ≥ 0
+  EXPECT_NEAR(y[1], 0.16146856, 1e-7);
+
+  const std::vector<double> lambda_g =
+      hs71.problem.GetMultipliers(hs71.inequality);
+  const std::vector<double> lambda_h =
+      hs71.problem.GetMultipliers(hs71.equality);
+  ASSERT_EQ(lambda_g.size(), 1u);
+  ASSERT_EQ(lambda_h.size(), 1u);
+  EXPECT_NEAR(lambda_g[0], y[0], 1e-7);
+  EXPECT_NEAR(lambda_h[0], y[1], 1e-7);
+
+  EXPECT_EQ(summary.num_bound_constraints, 4);  // one per bounded coordinate
+  EXPECT_EQ(summary.num_constraint_blocks, 2);
+  // Regression guard on the iteration count.
+  EXPECT_LE(summary.num_iterations, 40);
+}
+
+// --- Equality-constrained QP -------------------------------------------------
+//
+//   min ½ xᵀQx + qᵀx  s.t.  Ax = b,   n = 5, m = 2.
+
+Eigen::Matrix<double, 5, 5> QpQ() {
+  Eigen::Matrix<double, 5, 5> l;
+  l << 2.0, 0.0, 0.0, 0.0, 0.0,  //
+      0.5, 1.5, 0.0, 0.0, 0.0,   //
+      -0.3, 0.2, 1.8, 0.0, 0.0,  //
+      0.1, -0.4, 0.6, 1.2, 0.0,  //
+      0.7, 0.3, -0.2, 0.5, 1.1;
+  return l * l.transpose();
+}
+Eigen::Matrix<double, 5, 1> QpQVec() {
+  return (Eigen::Matrix<double, 5, 1>() << 1.0, -2.0, 0.5, 3.0, -1.0)
+      .finished();
+}
+Eigen::Matrix<double, 2, 5> QpA() {
+  return (Eigen::Matrix<double, 2, 5>() << 1.0, 1.0, 1.0, 1.0, 1.0,  //
+          1.0, -2.0, 0.0, 3.0, 0.5)
+      .finished();
+}
+Eigen::Vector2d QpB() { return Eigen::Vector2d(1.0, -2.0); }
+
+struct QpObjective {
+  template <typename T>
+  bool operator()(const T* x, T* f) const {
+    const Eigen::Matrix<double, 5, 5> q = QpQ();
+    const Eigen::Matrix<double, 5, 1> qv = QpQVec();
+    T value(0.0);
+    for (int i = 0; i < 5; ++i) {
+      value += qv[i] * x[i];
+      for (int j = 0; j < 5; ++j) value += 0.5 * q(i, j) * x[i] * x[j];
+    }
+    f[0] = value;
+    return true;
+  }
+};
+
+struct QpConstraint {
+  template <typename T>
+  bool operator()(const T* x, T* c) const {
+    const Eigen::Matrix<double, 2, 5> a = QpA();
+    const Eigen::Vector2d b = QpB();
+    for (int k = 0; k < 2; ++k) {
+      T value(-b[k]);
+      for (int i = 0; i < 5; ++i) value += a(k, i) * x[i];
+      c[k] = value;
+    }
+    return true;
+  }
+};
+
+// x and λ from [Q Aᵀ; A 0] [x; λ] = [−q; b] (Lagrangian F + λᵀ(Ax − b)).
+void SolveQpKkt(Eigen::Matrix<double, 5, 1>* x, Eigen::Vector2d* lambda) {
+  Eigen::Matrix<double, 7, 7> kkt = Eigen::Matrix<double, 7, 7>::Zero();
+  kkt.topLeftCorner<5, 5>() = QpQ();
+  kkt.topRightCorner<5, 2>() = QpA().transpose();
+  kkt.bottomLeftCorner<2, 5>() = QpA();
+  Eigen::Matrix<double, 7, 1> rhs;
+  rhs << -QpQVec(), QpB();
+  const Eigen::Matrix<double, 7, 1> solution = kkt.fullPivLu().solve(rhs);
+  *x = solution.head<5>();
+  *lambda = solution.tail<2>();
+}
+
+TEST(SolverTest, EqualityQpMatchesDirectKktSolve) {
+  Eigen::Matrix<double, 5, 1> x_star;
+  Eigen::Vector2d lambda_star;
+  SolveQpKkt(&x_star, &lambda_star);
+
+  double x[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
+  Problem problem;
+  problem.AddObjectiveTerm(
+      new AutoDiffFunction<QpObjective, 1, 5>(new QpObjective), x);
+  ConstraintBlockId id = problem.AddEqualityConstraintBlock(
+      new AutoDiffFunction<QpConstraint, 2, 5>(new QpConstraint), x);
+  Solver::Summary summary;
+  Solve(TightOptions(), &problem, &summary);
+  ASSERT_EQ(summary.termination_type, TerminationType::CONVERGENCE)
+      << summary.FullReport();
+  for (int i = 0; i < 5; ++i) EXPECT_NEAR(x[i], x_star[i], 1e-8) << i;
+  const std::vector<double> lambda = problem.GetMultipliers(id);
+  ASSERT_EQ(lambda.size(), 2u);
+  EXPECT_NEAR(lambda[0], lambda_star[0], 1e-8);
+  EXPECT_NEAR(lambda[1], lambda_star[1], 1e-8);
+}
+
+// The same QP with F = ½‖Rx − d‖² as a Ceres residual block (Q = RᵀR,
+// q = −Rᵀd): the Gauss–Newton part of the Hessian is then exact.
+struct LinearResidual {
+  template <typename T>
+  bool operator()(const T* x, T* r) const {
+    const Eigen::Matrix<double, 5, 5> rt = QpQ().llt().matrixU();
+    // d solves Rᵀd = −q, so that −Rᵀd = q.
+    const Eigen::Matrix<double, 5, 1> d =
+        rt.transpose().triangularView<Eigen::Lower>().solve(-QpQVec());
+    for (int k = 0; k < 5; ++k) {
+      T value(-d[k]);
+      for (int i = 0; i < 5; ++i) value += rt(k, i) * x[i];
+      r[k] = value;
+    }
+    return true;
+  }
+};
+
+TEST(SolverTest, EqualityQpAsResidualBlockMatchesDirectKktSolve) {
+  Eigen::Matrix<double, 5, 1> x_star;
+  Eigen::Vector2d lambda_star;
+  SolveQpKkt(&x_star, &lambda_star);
+
+  double x[5] = {1.0, -1.0, 2.0, 0.0, 0.5};
+  ceres::Problem ceres_problem;
+  ceres_problem.AddResidualBlock(
+      new ceres::AutoDiffCostFunction<LinearResidual, 5, 5>(new LinearResidual),
+      nullptr, x);
+  Problem problem(&ceres_problem);
+  ConstraintBlockId id = problem.AddEqualityConstraintBlock(
+      new AutoDiffFunction<QpConstraint, 2, 5>(new QpConstraint), x);
+  Solver::Summary summary;
+  Solve(TightOptions(), &problem, &summary);
+  ASSERT_EQ(summary.termination_type, TerminationType::CONVERGENCE)
+      << summary.FullReport();
+  for (int i = 0; i < 5; ++i) EXPECT_NEAR(x[i], x_star[i], 1e-8) << i;
+  const std::vector<double> lambda = problem.GetMultipliers(id);
+  ASSERT_EQ(lambda.size(), 2u);
+  EXPECT_NEAR(lambda[0], lambda_star[0], 1e-8);
+  EXPECT_NEAR(lambda[1], lambda_star[1], 1e-8);
+}
+
+// --- Projection on the unit disc ---------------------------------------------
+//
+//   min ½‖x − p‖²  s.t.  ‖x‖² − 1 ≤ 0.
+// Stationarity x − p + 2λx = 0: for ‖p‖ > 1, x = p/‖p‖ and λ = (‖p‖ − 1)/2;
+// for ‖p‖ ≤ 1, x = p and λ = 0.
+
+struct Fit2 {
+  explicit Fit2(const double* p) : p0(p[0]), p1(p[1]) {}
+  template <typename T>
+  bool operator()(const T* x, T* r) const {
+    r[0] = x[0] - p0;
+    r[1] = x[1] - p1;
+    return true;
+  }
+  double p0, p1;
+};
+
+struct InsideUnitCircle {
+  template <typename T>
+  bool operator()(const T* x, T* c) const {
+    c[0] = x[0] * x[0] + x[1] * x[1] - T(1.0);
+    return true;
+  }
+};
+
+struct DiscProblem {
+  DiscProblem(const double* p, const double* x0) {
+    x[0] = x0[0];
+    x[1] = x0[1];
+    problem.objective()->AddResidualBlock(
+        new ceres::AutoDiffCostFunction<Fit2, 2, 2>(new Fit2(p)), nullptr, x);
+    id = problem.AddInequalityConstraintBlock(
+        new AutoDiffFunction<InsideUnitCircle, 1, 2>(new InsideUnitCircle), x);
+  }
+  double x[2];
+  Problem problem;
+  ConstraintBlockId id = nullptr;
+};
+
+void ExpectDiscSolution(const double* p, HessianApproximation hessian) {
+  const double start[2] = {0.0, 0.0};
+  DiscProblem disc(p, start);
+  Solver::Options options = TightOptions();
+  options.hessian_approximation = hessian;
+  Solver::Summary summary;
+  Solve(options, &disc.problem, &summary);
+  ASSERT_EQ(summary.termination_type, TerminationType::CONVERGENCE)
+      << ToString(hessian) << "\n"
+      << summary.FullReport();
+  const double norm_p = std::hypot(p[0], p[1]);
+  const std::vector<double> lambda = disc.problem.GetMultipliers(disc.id);
+  ASSERT_EQ(lambda.size(), 1u);
+  if (norm_p > 1.0) {
+    EXPECT_NEAR(disc.x[0], p[0] / norm_p, 1e-8) << ToString(hessian);
+    EXPECT_NEAR(disc.x[1], p[1] / norm_p, 1e-8) << ToString(hessian);
+    EXPECT_NEAR(lambda[0], (norm_p - 1.0) / 2.0, 1e-8) << ToString(hessian);
+  } else {
+    EXPECT_NEAR(disc.x[0], p[0], 1e-8) << ToString(hessian);
+    EXPECT_NEAR(disc.x[1], p[1], 1e-8) << ToString(hessian);
+    EXPECT_NEAR(lambda[0], 0.0, 1e-8) << ToString(hessian);
+  }
+}
+
+TEST(SolverTest, DiscProjectionOfOutsidePoint) {
+  const double p[2] = {2.0, 1.0};
+  ExpectDiscSolution(p, HessianApproximation::EXACT);
+}
+
+TEST(SolverTest, DiscProjectionOfInsidePoint) {
+  const double p[2] = {0.3, -0.4};
+  ExpectDiscSolution(p, HessianApproximation::EXACT);
+}
+
+TEST(SolverTest, DiscProjectionFromFeasibleAndInfeasibleStarts) {
+  const double p[2] = {-1.5, 2.5};
+  const double norm_p = std::hypot(p[0], p[1]);
+  const double starts[3][2] = {{0.1, 0.1}, {3.0, -3.0}, {-0.5, 0.8}};
+  for (const auto& start : starts) {
+    DiscProblem disc(p, start);
+    Solver::Summary summary;
+    Solve(TightOptions(), &disc.problem, &summary);
+    ASSERT_EQ(summary.termination_type, TerminationType::CONVERGENCE)
+        << summary.FullReport();
+    EXPECT_NEAR(disc.x[0], p[0] / norm_p, 1e-8);
+    EXPECT_NEAR(disc.x[1], p[1] / norm_p, 1e-8);
+    EXPECT_NEAR(disc.problem.GetMultipliers(disc.id)[0], (norm_p - 1.0) / 2.0,
+                1e-8);
+  }
+}
+
+// --- Bounds only -------------------------------------------------------------
+
+// Rosenbrock as residuals: r = (10 (x2 − x1²), 1 − x1).
+struct RosenbrockResidual {
+  template <typename T>
+  bool operator()(const T* x, T* r) const {
+    r[0] = T(10.0) * (x[1] - x[0] * x[0]);
+    r[1] = T(1.0) - x[0];
+    return true;
+  }
+};
+
+// With x1 ≤ 0.5 the minimum is on the bound: for fixed x1 the best x2 is x1²,
+// and (1 − x1)² decreases up to x1 = 1, so x* = (0.5, 0.25), F* = 0.125.
+TEST(SolverTest, RosenbrockWithActiveUpperBound) {
+  double x[2] = {-1.2, 1.0};
+  Problem problem;
+  problem.objective()->AddResidualBlock(
+      new ceres::AutoDiffCostFunction<RosenbrockResidual, 2, 2>(
+          new RosenbrockResidual),
+      nullptr, x);
+  problem.objective()->SetParameterLowerBound(x, 0, -2.0);
+  problem.objective()->SetParameterUpperBound(x, 0, 0.5);
+  problem.objective()->SetParameterLowerBound(x, 1, -1.0);
+  problem.objective()->SetParameterUpperBound(x, 1, 3.0);
+  Solver::Summary summary;
+  Solve(TightOptions(), &problem, &summary);
+  ASSERT_EQ(summary.termination_type, TerminationType::CONVERGENCE)
+      << summary.FullReport();
+  EXPECT_NEAR(x[0], 0.5, 1e-8);
+  EXPECT_LE(x[0], 0.5 + 1e-10);
+  EXPECT_NEAR(x[1], 0.25, 1e-8);
+  EXPECT_NEAR(summary.final_cost, 0.125, 1e-8);
+  EXPECT_EQ(summary.num_bound_constraints, 2);
+}
+
+// A coupled linear least-squares problem ½‖Ax − b‖², −1 ≤ x ≤ 1, whose
+// unconstrained minimum is outside the box so that several bounds are active.
+// The reference is exact: the problem is convex, so the minimum over the box
+// is the best feasible point among the 3⁴ choices of free / at-lower /
+// at-upper per coordinate. (ceres::Solve is no reference here: from x = 0 it
+// stops at the vertex (1, −1, −1, 1), cost 12.445, above the true 10.5724.)
+struct CoupledResidual {
+  template <typename T>
+  bool operator()(const T* x, T* r) const {
+    r[0] = x[0] + T(0.5) * x[1] - T(3.0);
+    r[1] = x[1] - T(0.3) * x[2] + T(2.5);
+    r[2] = x[2] + T(0.2) * x[3] - T(0.4);
+    r[3] = x[3] - T(0.6) * x[0] - T(4.0);
+    r[4] = T(0.5) * (x[0] + x[1] + x[2] + x[3]) - T(1.0);
+    return true;
+  }
+};
+
+void CoupledBoxReference(Eigen::Vector4d* x_best, double* cost_best) {
+  Eigen::Matrix<double, 5, 4> a;
+  a << 1.0, 0.5, 0.0, 0.0,  //
+      0.0, 1.0, -0.3, 0.0,  //
+      0.0, 0.0, 1.0, 0.2,   //
+      -0.6, 0.0, 0.0, 1.0,  //
+      0.5, 0.5, 0.5, 0.5;
+  Eigen::Matrix<double, 5, 1> b;
+  b << 3.0, -2.5, 0.4, 4.0, 1.0;
+  *cost_best = std::numeric_limits<double>::infinity();
+  for (int code = 0; code < 81; ++code) {
+    Eigen::Vector4d x = Eigen::Vector4d::Zero();
+    std::vector<int> free;
+    for (int i = 0, rest = code; i < 4; ++i, rest /= 3) {
+      if (rest % 3 == 0) free.push_back(i);
+      if (rest % 3 == 1) x[i] = -1.0;
+      if (rest % 3 == 2) x[i] = 1.0;
+    }
+    if (!free.empty()) {
+      Eigen::MatrixXd a_free(5, free.size());
+      for (size_t k = 0; k < free.size(); ++k) a_free.col(k) = a.col(free[k]);
+      const Eigen::VectorXd x_free =
+          a_free.colPivHouseholderQr().solve(b - a * x);
+      for (size_t k = 0; k < free.size(); ++k) x[free[k]] = x_free[k];
+    }
+    if (x.cwiseAbs().maxCoeff() > 1.0) continue;
+    const double cost = 0.5 * (a * x - b).squaredNorm();
+    if (cost < *cost_best) {
+      *cost_best = cost;
+      *x_best = x;
+    }
+  }
+}
+
+TEST(SolverTest, CoupledBoxProblemMatchesExactActiveSetSolution) {
+  Eigen::Vector4d x_star;
+  double cost_star = 0.0;
+  CoupledBoxReference(&x_star, &cost_star);
+
+  double x[4] = {0.0, 0.0, 0.0, 0.0};
+  Problem problem;
+  problem.objective()->AddResidualBlock(
+      new ceres::AutoDiffCostFunction<CoupledResidual, 5, 4>(
+          new CoupledResidual),
+      nullptr, x);
+  for (int i = 0; i < 4; ++i) {
+    problem.objective()->SetParameterLowerBound(x, i, -1.0);
+    problem.objective()->SetParameterUpperBound(x, i, 1.0);
+  }
+  Solver::Summary summary;
+  Solve(TightOptions(), &problem, &summary);
+  ASSERT_EQ(summary.termination_type, TerminationType::CONVERGENCE)
+      << summary.FullReport();
+
+  int num_active = 0;
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_GE(x[i], -1.0 - 1e-9);
+    EXPECT_LE(x[i], 1.0 + 1e-9);
+    if (std::abs(x_star[i]) == 1.0) ++num_active;
+    EXPECT_NEAR(x[i], x_star[i], 1e-8) << i;
+  }
+  EXPECT_EQ(num_active, 2);
+  EXPECT_NEAR(summary.final_cost, cost_star, 1e-8 * cost_star);
+}
+
+// --- Unconstrained: the same answer as ceres::Solve --------------------------
+
+struct ExponentialResidual {
+  ExponentialResidual(double x, double y) : x(x), y(y) {}
+  template <typename T>
+  bool operator()(const T* m, const T* c, T* r) const {
+    r[0] = y - exp(m[0] * x + c[0]);
+    return true;
+  }
+  double x, y;
+};
+
+// y = exp(0.3 x + 0.1) plus deterministic pseudo-noise, with two outliers;
+// every fifth residual (the outliers among them) has a HuberLoss.
+void BuildCurveFit(double* m, double* c, ceres::Problem* problem) {
+  for (int i = 0; i < 50; ++i) {
+    const double x = 0.1 * i;
+    double y = std::exp(0.3 * x + 0.1) + 0.05 * std::sin(12.9898 * i + 1.0);
+    if (i == 10 || i == 30) y += 3.0;
+    ceres::LossFunction* loss =
+        i % 5 == 0 ? new ceres::HuberLoss(0.5) : nullptr;
+    problem->AddResidualBlock(
+        new ceres::AutoDiffCostFunction<ExponentialResidual, 1, 1, 1>(
+            new ExponentialResidual(x, y)),
+        loss, m, c);
+  }
+}
+
+TEST(SolverTest, UnconstrainedCurveFitMatchesCeres) {
+  double m_ceres = 0.0, c_ceres = 0.0;
+  ceres::Problem ceres_problem;
+  BuildCurveFit(&m_ceres, &c_ceres, &ceres_problem);
+  ceres::Solver::Options ceres_options;
+  ceres_options.linear_solver_type = ceres::DENSE_QR;
+  ceres_options.max_num_iterations = 1000;
+  ceres_options.function_tolerance = 1e-16;
+  ceres_options.gradient_tolerance = 1e-16;
+  ceres_options.parameter_tolerance = 1e-16;
+  ceres::Solver::Summary ceres_summary;
+  ceres::Solve(ceres_options, &ceres_problem, &ceres_summary);
+  ASSERT_TRUE(ceres_summary.IsSolutionUsable()) << ceres_summary.FullReport();
+
+  double m = 0.0, c = 0.0;
+  ceres::Problem borrowed;
+  BuildCurveFit(&m, &c, &borrowed);
+  Problem problem(&borrowed);
+  Solver::Summary summary;
+  Solve(TightOptions(), &problem, &summary);
+  ASSERT_EQ(summary.termination_type, TerminationType::CONVERGENCE)
+      << summary.FullReport();
+  EXPECT_NEAR(summary.initial_cost, ceres_summary.initial_cost,
+              1e-12 * ceres_summary.initial_cost);
+  EXPECT_NEAR(summary.final_cost, ceres_summary.final_cost,
+              1e-8 * ceres_summary.final_cost);
+  EXPECT_NEAR(m, m_ceres, 1e-6);
+  EXPECT_NEAR(c, c_ceres, 1e-6);
+  EXPECT_NEAR(m, 0.3, 0.05);
+  EXPECT_NEAR(c, 0.1, 0.1);
+}
+
+// --- Poses with quaternion blocks and equality constraints -------------------
+
+// Relative-pose error between poses a and b (positions p, unit quaternions q
+// in Eigen order), in the style of Ceres's pose_graph_3d example: the
+// measured relative position and the angle error of the relative rotation.
+struct RelativePoseError {
+  RelativePoseError(const Eigen::Vector3d& p_ab, const Eigen::Quaterniond& q_ab)
+      : p_ab_measured(p_ab), q_ab_measured(q_ab) {}
+
+  template <typename T>
+  bool operator()(const T* p_a_ptr, const T* q_a_ptr, const T* p_b_ptr,
+                  const T* q_b_ptr, T* residuals) const {
+    Eigen::Map<const Eigen::Matrix<T, 3, 1>> p_a(p_a_ptr);
+    Eigen::Map<const Eigen::Quaternion<T>> q_a(q_a_ptr);
+    Eigen::Map<const Eigen::Matrix<T, 3, 1>> p_b(p_b_ptr);
+    Eigen::Map<const Eigen::Quaternion<T>> q_b(q_b_ptr);
+    const Eigen::Quaternion<T> q_a_inverse = q_a.conjugate();
+    const Eigen::Quaternion<T> q_ab = q_a_inverse * q_b;
+    const Eigen::Matrix<T, 3, 1> p_ab = q_a_inverse * (p_b - p_a);
+    const Eigen::Quaternion<T> delta_q =
+        q_ab_measured.template cast<T>() * q_ab.conjugate();
+    Eigen::Map<Eigen::Matrix<T, 6, 1>> r(residuals);
+    r.template head<3>() = p_ab - p_ab_measured.template cast<T>();
+    r.template tail<3>() = T(2.0) * delta_q.vec();
+    return true;
+  }
+
+  Eigen::Vector3d p_ab_measured;
+  Eigen::Quaterniond q_ab_measured;
+};
+
+constexpr double kPoseDistance = 1.5;
+
+// ‖p_b − p_a‖² − d² = 0.
+struct SquaredDistance {
+  template <typename T>
+  bool operator()(const T* p_a, const T* p_b, T* c) const {
+    const T dx = p_b[0] - p_a[0], dy = p_b[1] - p_a[1], dz = p_b[2] - p_a[2];
+    c[0] = dx * dx + dy * dy + dz * dz - T(kPoseDistance * kPoseDistance);
+    return true;
+  }
+};
+
+// p_z = 0.
+struct ZeroHeight {
+  template <typename T>
+  bool operator()(const T* p, T* c) const {
+    c[0] = p[2];
+    return true;
+  }
+};
+
+Eigen::Quaterniond SmallRotation(double ax, double ay, double az) {
+  const Eigen::Vector3d axis_angle(ax, ay, az);
+  return Eigen::Quaterniond(
+      Eigen::AngleAxisd(axis_angle.norm(), axis_angle.normalized()));
+}
+
+// Four poses in a chain with a loop closure; pose 0 constant.
+struct PoseChain {
+  static constexpr int kNumPoses = 4;
+
+  PoseChain() {
+    for (int i = 0; i < kNumPoses; ++i) {
+      p[i][0] = 1.0 * i;
+      p[i][1] = 0.1 * i;
+      p[i][2] = 0.05 * i;
+      const Eigen::Quaterniond q0 =
+          SmallRotation(0.02 * i, -0.01 * i, 0.05 * i);
+      q[i][0] = q0.x();
+      q[i][1] = q0.y();
+      q[i][2] = q0.z();
+      q[i][3] = q0.w();
+    }
+    ceres::Problem* objective = problem.objective();
+    auto add_edge = [&](int a, int b, const Eigen::Vector3d& p_ab,
+                        const Eigen::Quaterniond& q_ab) {
+      objective->AddResidualBlock(
+          new ceres::AutoDiffCostFunction<RelativePoseError, 6, 3, 4, 3, 4>(
+              new RelativePoseError(p_ab, q_ab)),
+          nullptr, p[a], q[a], p[b], q[b]);
+    };
+    add_edge(0, 1, Eigen::Vector3d(1.0, 0.05, 0.1), SmallRotation(0.1, 0, 0.2));
+    add_edge(1, 2, Eigen::Vector3d(0.9, -0.1, 0.2),
+             SmallRotation(0, 0.1, -0.1));
+    add_edge(2, 3, Eigen::Vector3d(1.1, 0.2, -0.1),
+             SmallRotation(0.05, 0, 0.1));
+    add_edge(0, 3, Eigen::Vector3d(2.9, 0.3, 0.1),
+             SmallRotation(0.1, 0.1, 0.3));
+    add_edge(1, 3, Eigen::Vector3d(2.1, 0.0, 0.0), SmallRotation(0, 0.05, 0.0));
+    for (int i = 0; i < kNumPoses; ++i) {
+      objective->SetManifold(q[i], new ceres::EigenQuaternionManifold);
+    }
+    objective->SetParameterBlockConstant(p[0]);
+    objective->SetParameterBlockConstant(q[0]);
+    distance = problem.AddEqualityConstraintBlock(
+        new AutoDiffFunction<SquaredDistance, 1, 3, 3>(new SquaredDistance),
+        p[1], p[3]);
+    height = problem.AddEqualityConstraintBlock(
+        new AutoDiffFunction<ZeroHeight, 1, 3>(new ZeroHeight), p[3]);
+  }
+
+  // F + λ_d c_d + λ_h c_h at the values in p and q.
+  double Lagrangian(double lambda_distance, double lambda_height) {
+    double cost = 0.0;
+    problem.objective()->Evaluate(ceres::Problem::EvaluateOptions(), &cost,
+                                  nullptr, nullptr, nullptr);
+    double c_distance = 0.0, c_height = 0.0;
+    SquaredDistance()(p[1], p[3], &c_distance);
+    ZeroHeight()(p[3], &c_height);
+    return cost + lambda_distance * c_distance + lambda_height * c_height;
+  }
+
+  double p[kNumPoses][3];
+  double q[kNumPoses][4];
+  Problem problem;
+  ConstraintBlockId distance = nullptr;
+  ConstraintBlockId height = nullptr;
+};
+
+TEST(SolverTest, QuaternionPoseChainSatisfiesKktOnTheManifold) {
+  PoseChain chain;
+  Solver::Summary summary;
+  Solve(TightOptions(), &chain.problem, &summary);
+  ASSERT_EQ(summary.termination_type, TerminationType::CONVERGENCE)
+      << summary.FullReport();
+  EXPECT_EQ(summary.num_parameter_blocks, 6);
+  EXPECT_EQ(summary.num_parameters, 21);
+  EXPECT_EQ(summary.num_effective_parameters, 18);
+
+  // Constraints hold.
+  double c_distance = 0.0, c_height = 0.0;
+  SquaredDistance()(chain.p[1], chain.p[3], &c_distance);
+  ZeroHeight()(chain.p[3], &c_height);
+  EXPECT_NEAR(c_distance, 0.0, 1e-8);
+  EXPECT_NEAR(c_height, 0.0, 1e-8);
+  // Pose 0 untouched, quaternions on the manifold.
+  EXPECT_EQ(chain.p[0][0], 0.0);
+  EXPECT_EQ(chain.q[0][3], 1.0);
+  for (int i = 0; i < PoseChain::kNumPoses; ++i) {
+    EXPECT_NEAR(Eigen::Map<const Eigen::Vector4d>(chain.q[i]).norm(), 1.0,
+                1e-12);
+  }
+
+  const std::vector<double> lambda_distance =
+      chain.problem.GetMultipliers(chain.distance);
+  const std::vector<double> lambda_height =
+      chain.problem.GetMultipliers(chain.height);
+  ASSERT_EQ(lambda_distance.size(), 1u);
+  ASSERT_EQ(lambda_height.size(), 1u);
+  // The measurements disagree with both constraints, so both are binding.
+  EXPECT_GT(std::abs(lambda_distance[0]), 1e-3);
+  EXPECT_GT(std::abs(lambda_height[0]), 1e-3);
+
+  // Tangent-space gradient of F + λᵀc by central differences along Plus.
+  const ceres::EigenQuaternionManifold quaternion_manifold;
+  const double h = 1e-5;
+  auto lagrangian = [&] {
+    return chain.Lagrangian(lambda_distance[0], lambda_height[0]);
+  };
+  for (int i = 1; i < PoseChain::kNumPoses; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      const double saved = chain.p[i][j];
+      chain.p[i][j] = saved + h;
+      const double plus = lagrangian();
+      chain.p[i][j] = saved - h;
+      const double minus = lagrangian();
+      chain.p[i][j] = saved;
+      EXPECT_NEAR((plus - minus) / (2 * h), 0.0, 1e-6)
+          << "position " << i << " coordinate " << j;
+    }
+    double saved[4];
+    std::copy(chain.q[i], chain.q[i] + 4, saved);
+    for (int j = 0; j < 3; ++j) {
+      double delta[3] = {0.0, 0.0, 0.0};
+      delta[j] = h;
+      ASSERT_TRUE(quaternion_manifold.Plus(saved, delta, chain.q[i]));
+      const double plus = lagrangian();
+      delta[j] = -h;
+      ASSERT_TRUE(quaternion_manifold.Plus(saved, delta, chain.q[i]));
+      const double minus = lagrangian();
+      std::copy(saved, saved + 4, chain.q[i]);
+      EXPECT_NEAR((plus - minus) / (2 * h), 0.0, 1e-6)
+          << "rotation " << i << " direction " << j;
+    }
+  }
+  // The check has teeth: with the multipliers zeroed the gradient is not ~0.
+  double worst = 0.0;
+  for (int j = 0; j < 3; ++j) {
+    const double saved = chain.p[3][j];
+    chain.p[3][j] = saved + h;
+    const double plus = chain.Lagrangian(0.0, 0.0);
+    chain.p[3][j] = saved - h;
+    const double minus = chain.Lagrangian(0.0, 0.0);
+    chain.p[3][j] = saved;
+    worst = std::max(worst, std::abs((plus - minus) / (2 * h)));
+  }
+  EXPECT_GT(worst, 1e-3);
+}
+
+// --- Warm start --------------------------------------------------------------
+
+TEST(SolverTest, WarmStartWithMultipliersNeedsFewerIterations) {
+  Hs71 reference(kHs71Start, /*bounds_as_block=*/true);
+  Solver::Summary reference_summary;
+  Solve(TightOptions(), &reference.problem, &reference_summary);
+  ASSERT_EQ(reference_summary.termination_type, TerminationType::CONVERGENCE)
+      << reference_summary.FullReport();
+  EXPECT_NEAR(reference_summary.final_cost, kHs71OptimalCost, 1e-8);
+
+  // A nearby start: the solution slightly perturbed.
+  double perturbed[4];
+  for (int i = 0; i < 4; ++i) perturbed[i] = reference.x[i] + 1e-3 * (i + 1);
+
+  Hs71 cold(perturbed, /*bounds_as_block=*/true);
+  Solver::Summary cold_summary;
+  Solve(TightOptions(), &cold.problem, &cold_summary);
+  ASSERT_EQ(cold_summary.termination_type, TerminationType::CONVERGENCE)
+      << cold_summary.FullReport();
+
+  Hs71 warm(perturbed, /*bounds_as_block=*/true);
+  warm.problem.SetMultipliers(
+      warm.inequality, reference.problem.GetMultipliers(reference.inequality));
+  warm.problem.SetMultipliers(
+      warm.equality, reference.problem.GetMultipliers(reference.equality));
+  warm.problem.SetMultipliers(
+      warm.bounds, reference.problem.GetMultipliers(reference.bounds));
+  ASSERT_TRUE(warm.problem.IsValid(nullptr));
+  Solver::Summary warm_summary;
+  Solve(TightOptions(), &warm.problem, &warm_summary);
+  ASSERT_EQ(warm_summary.termination_type, TerminationType::CONVERGENCE)
+      << warm_summary.FullReport();
+
+  EXPECT_NEAR(warm_summary.final_cost, kHs71OptimalCost, 1e-8);
+  EXPECT_NEAR(cold_summary.final_cost, kHs71OptimalCost, 1e-8);
+  EXPECT_LT(warm_summary.num_iterations, cold_summary.num_iterations)
+      << "warm " << warm_summary.num_iterations << ", cold "
+      << cold_summary.num_iterations;
+}
+
+TEST(SolverTest, ResolveFromSolutionWithItsMultipliersStopsAtOnce) {
+  Hs71 hs71(kHs71Start, /*bounds_as_block=*/true);
+  Solver::Summary first;
+  Solve(TightOptions(), &hs71.problem, &first);
+  ASSERT_EQ(first.termination_type, TerminationType::CONVERGENCE);
+  // The Problem keeps the solution and its multipliers: solving again starts
+  // at a KKT point.
+  Solver::Summary second;
+  Solve(TightOptions(), &hs71.problem, &second);
+  ASSERT_EQ(second.termination_type, TerminationType::CONVERGENCE)
+      << second.FullReport();
+  EXPECT_LT(second.num_iterations, first.num_iterations);
+  EXPECT_LE(second.num_iterations, 2);
+  EXPECT_NEAR(second.final_cost, kHs71OptimalCost, 1e-8);
+}
+
+// --- Dense and sparse linear solvers agree -----------------------------------
+
+void ExpectSameIterates(const std::vector<IterationSummary>& dense,
+                        const std::vector<IterationSummary>& sparse) {
+  EXPECT_EQ(dense.size(), sparse.size());
+  // Compare the common prefix too, so that a failure shows where they part.
+  for (size_t k = 0; k < std::min(dense.size(), sparse.size()); ++k) {
+    EXPECT_NEAR(dense[k].cost, sparse[k].cost,
+                1e-10 * std::max(1.0, std::abs(dense[k].cost)))
+        << "iteration " << k;
+    EXPECT_NEAR(dense[k].primal_infeasibility, sparse[k].primal_infeasibility,
+                1e-10 * std::max(1.0, dense[k].primal_infeasibility))
+        << "iteration " << k;
+    EXPECT_NEAR(dense[k].dual_infeasibility, sparse[k].dual_infeasibility,
+                1e-10 * std::max(1.0, dense[k].dual_infeasibility))
+        << "iteration " << k;
+    EXPECT_EQ(dense[k].mu, sparse[k].mu) << "iteration " << k;
+    EXPECT_NEAR(dense[k].step_size, sparse[k].step_size, 1e-10)
+        << "iteration " << k;
+  }
+}
+
+TEST(SolverTest, DenseAndSparseLinearSolversGiveTheSameIteratesOnHs71) {
+  Hs71 dense(kHs71Start), sparse(kHs71Start);
+  Recorder dense_rows, sparse_rows;
+  Solver::Options options = TightOptions();
+  options.linear_solver_type = LinearSolverType::DENSE_LDLT;
+  options.callbacks = {&dense_rows};
+  Solver::Summary dense_summary;
+  Solve(options, &dense.problem, &dense_summary);
+  options.linear_solver_type = LinearSolverType::SPARSE_LDLT;
+  options.callbacks = {&sparse_rows};
+  Solver::Summary sparse_summary;
+  Solve(options, &sparse.problem, &sparse_summary);
+
+  ASSERT_EQ(dense_summary.termination_type, TerminationType::CONVERGENCE);
+  ASSERT_EQ(sparse_summary.termination_type, TerminationType::CONVERGENCE);
+  EXPECT_EQ(dense_summary.linear_solver_type_used,
+            LinearSolverType::DENSE_LDLT);
+  EXPECT_EQ(sparse_summary.linear_solver_type_used,
+            LinearSolverType::SPARSE_LDLT);
+  EXPECT_EQ(dense_summary.num_iterations, sparse_summary.num_iterations);
+  EXPECT_GT(dense_rows.rows.size(), 5u);
+  ExpectSameIterates(dense_rows.rows, sparse_rows.rows);
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(dense.x[i], sparse.x[i], 1e-10);
+}
+
+TEST(SolverTest, DenseAndSparseLinearSolversGiveTheSameIteratesOnPoses) {
+  PoseChain dense, sparse;
+  Recorder dense_rows, sparse_rows;
+  Solver::Options options = TightOptions();
+  options.linear_solver_type = LinearSolverType::DENSE_LDLT;
+  options.callbacks = {&dense_rows};
+  Solver::Summary dense_summary;
+  Solve(options, &dense.problem, &dense_summary);
+  options.linear_solver_type = LinearSolverType::SPARSE_LDLT;
+  options.callbacks = {&sparse_rows};
+  Solver::Summary sparse_summary;
+  Solve(options, &sparse.problem, &sparse_summary);
+
+  ASSERT_EQ(dense_summary.termination_type, TerminationType::CONVERGENCE);
+  ASSERT_EQ(sparse_summary.termination_type, TerminationType::CONVERGENCE);
+  EXPECT_EQ(dense_summary.num_iterations, sparse_summary.num_iterations);
+  ExpectSameIterates(dense_rows.rows, sparse_rows.rows);
+  for (int i = 0; i < PoseChain::kNumPoses; ++i) {
+    for (int j = 0; j < 3; ++j)
+      EXPECT_NEAR(dense.p[i][j], sparse.p[i][j], 1e-10);
+    for (int j = 0; j < 4; ++j)
+      EXPECT_NEAR(dense.q[i][j], sparse.q[i][j], 1e-10);
+  }
+}
+
+// --- Hessian approximations --------------------------------------------------
+
+TEST(SolverTest, GaussNewtonSolvesDiscProjection) {
+  const double outside[2] = {2.0, 1.0};
+  ExpectDiscSolution(outside, HessianApproximation::GAUSS_NEWTON);
+  const double inside[2] = {0.3, -0.4};
+  ExpectDiscSolution(inside, HessianApproximation::GAUSS_NEWTON);
+}
+
+TEST(SolverTest, BfgsSolvesDiscProjection) {
+  const double outside[2] = {2.0, 1.0};
+  ExpectDiscSolution(outside, HessianApproximation::BFGS);
+  const double inside[2] = {0.3, -0.4};
+  ExpectDiscSolution(inside, HessianApproximation::BFGS);
+}
+
+TEST(SolverTest, BfgsSolvesHs71) {
+  Hs71 hs71(kHs71Start);
+  Solver::Options options = TightOptions();
+  options.hessian_approximation = HessianApproximation::BFGS;
+  Solver::Summary summary;
+  Solve(options, &hs71.problem, &summary);
+  ASSERT_EQ(summary.termination_type, TerminationType::CONVERGENCE)
+      << summary.FullReport();
+  EXPECT_EQ(summary.linear_solver_type_used, LinearSolverType::DENSE_LDLT);
+  EXPECT_NEAR(summary.final_cost, kHs71OptimalCost, 1e-8);
+  EXPECT_NEAR(hs71.x[0], 1.0, 1e-8);
+  EXPECT_NEAR(hs71.x[1], 4.7429996, 1e-6);
+  EXPECT_NEAR(hs71.x[2], 3.8211499, 1e-6);
+  EXPECT_NEAR(hs71.x[3], 1.3794082, 1e-6);
+}
+
+// --- Function failures during the solve --------------------------------------
+
+// x0 + x1, which cannot be evaluated where x0 > 0.5.
+class SumFailsBeyondHalf final : public ceres::SizedCostFunction<1, 2> {
+ public:
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    if (parameters[0][0] > 0.5) return false;
+    residuals[0] = parameters[0][0] + parameters[0][1];
+    if (jacobians != nullptr && jacobians[0] != nullptr) {
+      jacobians[0][0] = 1.0;
+      jacobians[0][1] = 1.0;
+    }
+    return true;
+  }
+};
+
+struct PullRight {
+  template <typename T>
+  bool operator()(const T* x, T* r) const {
+    r[0] = x[0] - T(2.0);
+    r[1] = x[1] + T(3.0);
+    return true;
+  }
+};
+
+// A trial point where a function fails is rejected (shorter step), never
+// accepted: the objective pulls x0 to 2, so the first full Newton step lands
+// where the constraint x0 + x1 ≤ 0 cannot be evaluated; the bound x0 ≤ 0
+// stops it at x* = (0, −3). (The failure region starts at 0.5, not at the
+// bound: the augmented Lagrangian approaches a bound from outside, so a
+// function undefined just beyond the bound would stop any such method.)
+TEST(SolverTest, TrialPointsWhereAFunctionFailsAreNeverAccepted) {
+  double x[2] = {-1.0, 0.0};
+  Problem problem;
+  problem.objective()->AddResidualBlock(
+      new ceres::AutoDiffCostFunction<PullRight, 2, 2>(new PullRight), nullptr,
+      x);
+  problem.AddInequalityConstraintBlock(new SumFailsBeyondHalf, x);
+  problem.objective()->SetParameterUpperBound(x, 0, 0.0);
+  Recorder recorder;
+  Solver::Options options = TightOptions();
+  options.callbacks = {&recorder};
+  Solver::Summary summary;
+  Solve(options, &problem, &summary);
+  ASSERT_TRUE(summary.IsSolutionUsable()) << summary.FullReport();
+  EXPECT_EQ(summary.termination_type, TerminationType::CONVERGENCE)
+      << summary.FullReport();
+  EXPECT_LE(x[0], 1e-9);  // the bound holds to primal_tolerance
+  EXPECT_NEAR(x[0], 0.0, 1e-8);
+  EXPECT_NEAR(x[1], -3.0, 1e-8);
+  ASSERT_GE(recorder.rows.size(), 2u);
+  // The first step was shortened: the full step to x0 = 2 failed.
+  EXPECT_LT(recorder.rows[1].step_size, 1.0);
+  EXPECT_GT(recorder.rows[1].line_search_evaluations, 1);
+  for (const IterationSummary& row : recorder.rows) {
+    EXPECT_TRUE(std::isfinite(row.cost)) << row.iteration;
+  }
+}
+
+// --- Termination outcomes ----------------------------------------------------
+
+TEST(SolverTest, CallbackAbortEndsWithUserFailureAndKeepsInitialValues) {
+  Hs71 hs71(kHs71Start);
+  StopAt stop(3, ceres::SOLVER_ABORT);
+  Solver::Options options;
+  options.callbacks = {&stop};
+  Solver::Summary summary;
+  Solve(options, &hs71.problem, &summary);
+  EXPECT_EQ(summary.termination_type, TerminationType::USER_FAILURE);
+  EXPECT_FALSE(summary.IsSolutionUsable());
+  EXPECT_EQ(summary.num_iterations, 3);
+  EXPECT_EQ(stop.num_calls, 4);  // iterations 0 to 3
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(hs71.x[i], kHs71Start[i]);
+  EXPECT_EQ(hs71.problem.GetMultipliers(hs71.inequality)[0], 0.0);
+}
+
+TEST(SolverTest, CallbackTerminateEndsWithUserSuccessAndWritesIterate) {
+  Hs71 hs71(kHs71Start);
+  StopAt stop(2, ceres::SOLVER_TERMINATE_SUCCESSFULLY);
+  Recorder recorder;
+  Solver::Options options;
+  options.callbacks = {&recorder, &stop};
+  Solver::Summary summary;
+  Solve(options, &hs71.problem, &summary);
+  EXPECT_EQ(summary.termination_type, TerminationType::USER_SUCCESS);
+  EXPECT_TRUE(summary.IsSolutionUsable());
+  EXPECT_EQ(summary.num_iterations, 2);
+  ASSERT_EQ(recorder.rows.size(), 3u);
+  EXPECT_EQ(recorder.rows[0].iteration, 0);
+  EXPECT_EQ(recorder.rows[2].iteration, 2);
+  EXPECT_EQ(summary.final_cost, recorder.rows[2].cost);
+  // The iterate of iteration 2 is written back.
+  const double* x = hs71.x;
+  EXPECT_NEAR(x[0] * x[3] * (x[0] + x[1] + x[2]) + x[2], summary.final_cost,
+              1e-12 * std::abs(summary.final_cost));
+  bool moved = false;
+  for (int i = 0; i < 4; ++i) moved = moved || x[i] != kHs71Start[i];
+  EXPECT_TRUE(moved);
+}
+
+TEST(SolverTest, IterationLimitEndsWithNoConvergence) {
+  Hs71 hs71(kHs71Start);
+  Solver::Options options;
+  options.max_num_iterations = 2;
+  Solver::Summary summary;
+  Solve(options, &hs71.problem, &summary);
+  EXPECT_EQ(summary.termination_type, TerminationType::NO_CONVERGENCE);
+  EXPECT_TRUE(summary.IsSolutionUsable());
+  EXPECT_EQ(summary.num_iterations, 2);
+  EXPECT_EQ(summary.iterations.size(), 3u);
+}
+
+struct AtMost {
+  explicit AtMost(double bound) : bound(bound) {}
+  template <typename T>
+  bool operator()(const T* x, T* c) const {
+    c[0] = x[0] - bound;  // x ≤ bound
+    return true;
+  }
+  double bound;
+};
+
+struct AtLeast {
+  explicit AtLeast(double bound) : bound(bound) {}
+  template <typename T>
+  bool operator()(const T* x, T* c) const {
+    c[0] = bound - x[0];  // x ≥ bound
+    return true;
+  }
+  double bound;
+};
+
+struct Scalar {
+  template <typename T>
+  bool operator()(const T* x, T* r) const {
+    r[0] = x[0] - T(0.25);
+    return true;
+  }
+};
+
+TEST(SolverTest, ContradictoryInequalitiesAreInfeasible) {
+  double x = 0.5;
+  Problem problem;
+  problem.objective()->AddResidualBlock(
+      new ceres::AutoDiffCostFunction<Scalar, 1, 1>(new Scalar), nullptr, &x);
+  problem.AddInequalityConstraintBlock(
+      new AutoDiffFunction<AtMost, 1, 1>(new AtMost(-1.0)), &x);
+  problem.AddInequalityConstraintBlock(
+      new AutoDiffFunction<AtLeast, 1, 1>(new AtLeast(1.0)), &x);
+  Solver::Summary summary;
+  Solve(Solver::Options(), &problem, &summary);
+  EXPECT_EQ(summary.termination_type, TerminationType::INFEASIBLE)
+      << ToString(summary.termination_type) << ": " << summary.message << "\n"
+      << summary.FullReport();
+  // The least violation ½(x + 1)₊² + ½(1 − x)₊² is at x = 0, violation 1.
+  EXPECT_NEAR(summary.primal_infeasibility, 1.0, 1e-6);
+  EXPECT_FALSE(summary.message.empty());
+}
+
+}  // namespace
+}  // namespace proxnlp
