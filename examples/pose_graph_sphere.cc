@@ -13,8 +13,9 @@
 // ceres::AutoDiffCostFunctions in a ceres::Problem. The first pose is held
 // constant to fix the gauge.
 //
-// The graph is solved twice from the same starting point (odometry chained
-// from the first pose):
+// The graph is solved twice, from the same starting point (odometry chained
+// from the first pose, or the file's vertices) unless --warm_start starts the
+// second solve from the solution of the first:
 //
 //   1. unconstrained: the ceres::Problem alone, solved by proxnlp;
 //   2. constrained: the same ceres::Problem wrapped in a proxnlp::Problem
@@ -44,6 +45,9 @@
 // of the constraints: it is not a variable and need not lie on the fitted
 // sphere. 2D files (VERTEX_SE2, EDGE_SE2) are rejected.
 //
+// Two solver options differ from their defaults, for reasons given where
+// they are set: dual_tolerance (1e-5) and mu_min (1e-7).
+//
 // The exit code is nonzero when a solve does not converge or the constrained
 // solution violates a constraint by more than 1e-6.
 //
@@ -57,7 +61,6 @@
 #include <fstream>
 #include <iostream>
 #include <map>
-#include <memory>
 #include <queue>
 #include <random>
 #include <sstream>
@@ -281,8 +284,7 @@ PoseGraph MakeSyntheticGraph() {
   Matrix6d sqrt_information = Matrix6d::Zero();
   sqrt_information.diagonal().head<3>().setConstant(1.0 /
                                                     FLAGS_translation_sigma);
-  sqrt_information.diagonal().tail<3>().setConstant(1.0 /
-                                                    FLAGS_rotation_sigma);
+  sqrt_information.diagonal().tail<3>().setConstant(1.0 / FLAGS_rotation_sigma);
 
   // Edges in a fixed order (odometry, then loop closures) and the noise drawn
   // in that order, so a seed always gives the same graph.
@@ -320,12 +322,43 @@ PoseGraph MakeSyntheticGraph() {
   return graph;
 }
 
-// --- g2o files ----------------------------------------------------------------
+// --- g2o files ---------------------------------------------------------------
+
+// Calls visit(edge, from, to) for the edges of a breadth-first spanning tree
+// from pose 0, each time a pose `to` is first reached from pose `from`.
+// Returns the number of poses reached (pose 0 included).
+template <typename Visitor>
+int VisitBreadthFirst(const PoseGraph& graph, Visitor visit) {
+  const int num_poses = static_cast<int>(graph.poses.size());
+  std::vector<std::vector<int>> incident(num_poses);
+  for (int e = 0; e < static_cast<int>(graph.edges.size()); ++e) {
+    incident[graph.edges[e].a].push_back(e);
+    incident[graph.edges[e].b].push_back(e);
+  }
+  std::vector<bool> reached(num_poses, false);
+  std::queue<int> frontier;
+  reached[0] = true;
+  frontier.push(0);
+  int num_reached = 1;
+  while (!frontier.empty()) {
+    const int i = frontier.front();
+    frontier.pop();
+    for (int e : incident[i]) {
+      const Edge& edge = graph.edges[e];
+      const int j = edge.a == i ? edge.b : edge.a;
+      if (reached[j]) continue;
+      reached[j] = true;
+      ++num_reached;
+      visit(edge, i, j);
+      frontier.push(j);
+    }
+  }
+  return num_reached;
+}
 
 // Reads VERTEX_SE3:QUAT and EDGE_SE3:QUAT lines. Vertex ids are mapped to
 // 0..n−1 in increasing order. Returns false with a message on a 2D file, a
-// malformed line, a non-positive-definite information matrix or a graph that
-// is not connected.
+// malformed line or a non-positive-definite information matrix.
 bool ReadG2o(const std::string& filename, PoseGraph* graph,
              std::string* error) {
   std::ifstream file(filename);
@@ -357,14 +390,12 @@ bool ReadG2o(const std::string& filename, PoseGraph* graph,
     if (tag == "VERTEX_SE3:QUAT") {
       int id;
       double v[7];
-      if (!(in >> id >> v[0] >> v[1] >> v[2] >> v[3] >> v[4] >> v[5] >>
-            v[6])) {
+      if (!(in >> id >> v[0] >> v[1] >> v[2] >> v[3] >> v[4] >> v[5] >> v[6])) {
         *error = where + ": malformed VERTEX_SE3:QUAT";
         return false;
       }
       Pose pose;
-      pose.Set(Vector3d(v[0], v[1], v[2]),
-               Quaterniond(v[6], v[3], v[4], v[5]));
+      pose.Set(Vector3d(v[0], v[1], v[2]), Quaterniond(v[6], v[3], v[4], v[5]));
       vertices[id] = pose;
     } else if (tag == "EDGE_SE3:QUAT") {
       RawEdge raw;
@@ -420,48 +451,23 @@ bool ReadG2o(const std::string& filename, PoseGraph* graph,
     graph->poses[index[id]] = pose;
     known[index[id]] = true;
   }
-  std::vector<std::vector<int>> incident(num_poses);
   for (const RawEdge& raw : raw_edges) {
     Edge edge = raw.edge;
     edge.a = index[raw.a];
     edge.b = index[raw.b];
-    incident[edge.a].push_back(static_cast<int>(graph->edges.size()));
-    incident[edge.b].push_back(static_cast<int>(graph->edges.size()));
     graph->edges.push_back(edge);
   }
 
   // Poses without a vertex line: chain the measurements outwards from the
   // first pose (which is the origin when it has no vertex line either).
-  std::vector<bool> reached(num_poses, false);
-  std::queue<int> frontier;
-  reached[0] = true;
   known[0] = true;
-  frontier.push(0);
-  while (!frontier.empty()) {
-    const int i = frontier.front();
-    frontier.pop();
-    for (int e : incident[i]) {
-      const Edge& edge = graph->edges[e];
-      const int j = edge.a == i ? edge.b : edge.a;
-      if (reached[j]) continue;
-      reached[j] = true;
-      if (!known[j]) {
-        graph->poses[j] =
-            edge.a == i ? Compose(graph->poses[i], edge.measured)
-                        : Compose(graph->poses[i], Inverse(edge.measured));
-        known[j] = true;
-      }
-      frontier.push(j);
-    }
-  }
-  const int num_reached =
-      static_cast<int>(std::count(reached.begin(), reached.end(), true));
-  if (num_reached != num_poses) {
-    *error = filename + ": the graph is not connected (" +
-             std::to_string(num_poses - num_reached) +
-             " poses cannot be reached from the first)";
-    return false;
-  }
+  VisitBreadthFirst(*graph, [&](const Edge& edge, int from, int to) {
+    if (known[to]) return;
+    graph->poses[to] =
+        edge.a == from ? Compose(graph->poses[from], edge.measured)
+                       : Compose(graph->poses[from], Inverse(edge.measured));
+    known[to] = true;
+  });
   return true;
 }
 
@@ -479,7 +485,7 @@ void Truncate(int max_poses, PoseGraph* graph) {
   graph->edges.swap(kept);
 }
 
-// --- Problem and diagnostics ---------------------------------------------------
+// --- Problem and diagnostics -------------------------------------------------
 
 // Adds the residual blocks and manifolds of `graph` to `problem`, with pose 0
 // held constant. The manifold is owned by the problem's caller so that one
@@ -545,9 +551,9 @@ Violation ComputeViolation(const std::vector<Pose>& poses,
   Violation v;
   for (int i = 1; i < static_cast<int>(poses.size()); ++i) {
     const Vector3d p = poses[i].position();
-    v.sphere = std::max(
-        v.sphere, std::abs((p - constraints.centre).squaredNorm() -
-                           constraints.radius * constraints.radius));
+    v.sphere =
+        std::max(v.sphere, std::abs((p - constraints.centre).squaredNorm() -
+                                    constraints.radius * constraints.radius));
     const double below = constraints.z_floor - p.z();
     if (below > 0.0) {
       ++v.num_below_floor;
@@ -570,8 +576,7 @@ Errors ComputeErrors(const std::vector<Pose>& poses,
   for (int i = 0; i < static_cast<int>(poses.size()); ++i) {
     const double dp = (poses[i].position() - truth[i].position()).norm();
     const double dr =
-        truth[i].rotation().angularDistance(poses[i].rotation()) * 180.0 /
-        M_PI;
+        truth[i].rotation().angularDistance(poses[i].rotation()) * 180.0 / M_PI;
     e.rms_position += dp * dp;
     e.rms_rotation_in_degrees += dr * dr;
     e.max_position = std::max(e.max_position, dp);
@@ -583,21 +588,24 @@ Errors ComputeErrors(const std::vector<Pose>& poses,
   return e;
 }
 
+void PrintErrors(const std::vector<Pose>& poses,
+                 const std::vector<Pose>& truth) {
+  const Errors e = ComputeErrors(poses, truth);
+  std::printf(
+      "  error to ground truth: position RMS %.4f max %.4f, rotation RMS "
+      "%.4f deg max %.4f deg\n",
+      e.rms_position, e.max_position, e.rms_rotation_in_degrees,
+      e.max_rotation_in_degrees);
+}
+
 void PrintSolution(const char* name, const proxnlp::Solver::Summary& summary,
                    const PoseGraph& graph, const std::vector<Pose>& poses,
                    const Constraints& constraints) {
   std::printf("%s: %s, cost %.6e -> %.6e, %d iterations, %.3f s\n", name,
-              proxnlp::ToString(summary.termination_type),
-              summary.initial_cost, summary.final_cost,
-              summary.num_iterations, summary.total_time_in_seconds);
-  if (!graph.ground_truth.empty()) {
-    const Errors e = ComputeErrors(poses, graph.ground_truth);
-    std::printf(
-        "  error to ground truth: position RMS %.4f max %.4f, rotation RMS "
-        "%.4f deg max %.4f deg\n",
-        e.rms_position, e.max_position, e.rms_rotation_in_degrees,
-        e.max_rotation_in_degrees);
-  }
+              proxnlp::ToString(summary.termination_type), summary.initial_cost,
+              summary.final_cost, summary.num_iterations,
+              summary.total_time_in_seconds);
+  if (!graph.ground_truth.empty()) PrintErrors(poses, graph.ground_truth);
   const Violation v = ComputeViolation(poses, constraints);
   std::printf(
       "  constraint violation: sphere max |‖p-c‖²-R²| %.3e, floor max %.3e "
@@ -631,9 +639,14 @@ int main(int argc, char** argv) {
     }
   }
   Truncate(FLAGS_max_poses, &graph);
-  if (graph.poses.size() < 2 || graph.edges.empty()) {
-    std::cerr << "Error: the pose graph needs at least two poses and one "
-                 "edge.\n";
+  // A pose not linked to the constant first one would leave its gauge free.
+  const int num_reached =
+      VisitBreadthFirst(graph, [](const Edge&, int, int) {});
+  if (graph.poses.size() < 2 ||
+      num_reached != static_cast<int>(graph.poses.size())) {
+    std::cerr << "Error: the pose graph needs at least two poses, all "
+                 "linked to the first by edges ("
+              << graph.poses.size() - num_reached << " poses are not).\n";
     return 2;
   }
   std::printf("Pose graph: %zu poses, %zu edges (%s)\n", graph.poses.size(),
@@ -652,8 +665,9 @@ int main(int argc, char** argv) {
   // asks for merit decreases (~g²/H ≈ 1e-16) below the rounding of a cost of
   // ~1e3, where the line search stalls. The constraints are met by the
   // multiplier updates, so μ need not go below 1e-7 either; going down to the
-  // default 1e-9 only makes the KKT systems worse conditioned (with μ = 1e-8
-  // their factorisation breaks down on this problem at the time of writing).
+  // default 1e-9 only makes the KKT systems worse conditioned (at the time of
+  // writing, with μ = 1e-8 the Newton steps on this problem no longer bring
+  // the Lagrangian gradient below ~7e-5).
   options.dual_tolerance = FLAGS_dual_tolerance;
   options.mu_min = FLAGS_mu_min;
 
@@ -691,7 +705,7 @@ int main(int argc, char** argv) {
     constraints.z_floor = z_floor;
   }
 
-  // --- 2. Constrained, from the same start ----------------------------------
+  // --- 2. Constrained --------------------------------------------------------
   graph.poses = FLAGS_warm_start ? unconstrained : start;
   proxnlp::Solver::Summary constrained_summary;
   std::vector<Pose> constrained;
@@ -704,8 +718,8 @@ int main(int argc, char** argv) {
       double* p = graph.poses[i].p;
       valid = valid &&
               problem.AddEqualityConstraintBlock(
-                  new proxnlp::AutoDiffFunction<OnSphere, 1, 3>(new OnSphere(
-                      constraints.centre, constraints.radius)),
+                  new proxnlp::AutoDiffFunction<OnSphere, 1, 3>(
+                      new OnSphere(constraints.centre, constraints.radius)),
                   p) != nullptr;
       valid = valid && problem.AddInequalityConstraintBlock(
                            new proxnlp::AutoDiffFunction<AboveFloor, 1, 3>(
@@ -731,12 +745,7 @@ int main(int argc, char** argv) {
       constraints.z_floor, graph.poses.size() - 1);
   if (!graph.ground_truth.empty()) {
     std::printf("start (odometry):\n");
-    const Errors e = ComputeErrors(start, graph.ground_truth);
-    std::printf(
-        "  error to ground truth: position RMS %.4f max %.4f, rotation RMS "
-        "%.4f deg max %.4f deg\n",
-        e.rms_position, e.max_position, e.rms_rotation_in_degrees,
-        e.max_rotation_in_degrees);
+    PrintErrors(start, graph.ground_truth);
   }
   PrintSolution("unconstrained", unconstrained_summary, graph, unconstrained,
                 constraints);
@@ -758,9 +767,10 @@ int main(int argc, char** argv) {
   }
   const double violation = ComputeViolation(constrained, constraints).max();
   if (!(violation <= kFeasibilityTolerance)) {
-    std::printf("FAILED: the constrained solution violates its constraints "
-                "by %.3e > %.0e\n",
-                violation, kFeasibilityTolerance);
+    std::printf(
+        "FAILED: the constrained solution violates its constraints "
+        "by %.3e > %.0e\n",
+        violation, kFeasibilityTolerance);
     status = 1;
   }
   return status;

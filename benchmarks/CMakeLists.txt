@@ -1,0 +1,5 @@
+# Benchmark programs (not tests): build with -DPROXNLP_BUILD_BENCHMARKS=ON.
+find_package(benchmark REQUIRED)
+
+add_executable(hs71_benchmark hs71_benchmark.cc)
+target_link_libraries(hs71_benchmark PRIVATE proxnlp benchmark::benchmark)
