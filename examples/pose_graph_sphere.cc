@@ -45,9 +45,6 @@
 // of the constraints: it is not a variable and need not lie on the fitted
 // sphere. 2D files (VERTEX_SE2, EDGE_SE2) are rejected.
 //
-// Two solver options differ from their defaults, for reasons given where
-// they are set: dual_tolerance (1e-5) and mu_min (1e-7).
-//
 // The exit code is nonzero when a solve does not converge or the constrained
 // solution violates a constraint by more than 1e-6.
 //
@@ -96,11 +93,10 @@ DEFINE_int32(num_threads, 1, "Threads used to evaluate the blocks.");
 DEFINE_bool(warm_start, false,
             "Start the constrained solve from the unconstrained solution "
             "rather than from the starting point of the unconstrained one.");
-// The two solver options this example changes from their defaults; see the
-// comment where they are set.
-DEFINE_double(dual_tolerance, 1e-5,
+// Defaults are the library's.
+DEFINE_double(dual_tolerance, 1e-6,
               "Converged when the Lagrangian gradient is at most this.");
-DEFINE_double(mu_min, 1e-7, "Smallest penalty parameter mu.");
+DEFINE_double(mu_min, 1e-9, "Smallest penalty parameter mu.");
 
 namespace {
 
@@ -658,16 +654,6 @@ int main(int argc, char** argv) {
   options.max_num_iterations = FLAGS_max_num_iterations;
   options.num_threads = FLAGS_num_threads;
   options.minimizer_progress_to_stdout = FLAGS_minimizer_progress;
-  // The residuals are whitened (weighted by 1/σ), so the cost is ~½ per
-  // residual at the solution and its curvature is up to 1/σ² (10⁴ for the
-  // default rotation noise). A Lagrangian gradient of 1e-5 then leaves
-  // parameter errors of ~1e-9, far below the noise, whereas the default 1e-6
-  // asks for merit decreases (~g²/H ≈ 1e-16) below the rounding of a cost of
-  // ~1e3, where the line search stalls. The constraints are met by the
-  // multiplier updates, so μ need not go below 1e-7 either; going down to the
-  // default 1e-9 only makes the KKT systems worse conditioned (at the time of
-  // writing, with μ = 1e-8 the Newton steps on this problem no longer bring
-  // the Lagrangian gradient below ~7e-5).
   options.dual_tolerance = FLAGS_dual_tolerance;
   options.mu_min = FLAGS_mu_min;
 

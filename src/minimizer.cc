@@ -102,6 +102,18 @@ class PdalMinimizer {
     ComputeActiveSet(shifted_, &active_);
   }
 
+  // ‖∇F + Jᵀλ‖∞ (without the proximal term: this is the original
+  // problem's) and ‖c − Π_C(c + λ)‖∞.
+  void KktResiduals(const Vector& c, const Vector& lambda, double* dual,
+                    double* complementarity) const {
+    Vector g = evaluator_->gradient();
+    if (m_ > 0) g.noalias() += evaluator_->jacobian().transpose() * lambda;
+    *dual = InfNorm(g);
+    Vector projected;
+    Project(c + lambda, &projected);
+    *complementarity = InfNorm(c - projected);
+  }
+
   // ∇F + Jᵀλ (+ the proximal term).
   Vector LagrangianGradient(const Vector& lambda) const {
     Vector g = evaluator_->gradient();
@@ -168,6 +180,8 @@ class PdalMinimizer {
   double mu_ = 0.0;
   double eta_ = 0.0;
   double omega_ = 0.0;
+  // Constraint progress measure at the last outer iteration.
+  double last_progress_ = std::numeric_limits<double>::infinity();
   Eigen::MatrixXd bfgs_;
 };
 
@@ -219,10 +233,25 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
     // A copy: line-search trials overwrite the evaluator's values.
     const Vector c = evaluator_->constraints();
     const double violation = Violation(c);
-    const double dual = InfNorm(LagrangianGradient(lambda_plus_));
-    Vector projected;
-    Project(c + lambda_plus_, &projected);
-    const double complementarity = InfNorm(c - projected);
+    // Two multiplier estimates certify optimality: λ⁺ = Π_N(c + μλ_e)/μ and
+    // the dual iterate λ. λ⁺ is exact in the limit but carries the rounding
+    // error of c amplified by 1/μ, which dominates once μ is tiny; λ is
+    // smooth. Report the better certificate; both are checked in full.
+    const Vector* certificate = &lambda_plus_;
+    double dual = 0.0, complementarity = 0.0;
+    KktResiduals(c, lambda_plus_, &dual, &complementarity);
+    if (m_ > 0) {
+      double dual_iterate = 0.0, complementarity_iterate = 0.0;
+      KktResiduals(c, lambda_, &dual_iterate, &complementarity_iterate);
+      if (std::max(dual_iterate / options_.dual_tolerance,
+                   complementarity_iterate / options_.primal_tolerance) <
+          std::max(dual / options_.dual_tolerance,
+                   complementarity / options_.primal_tolerance)) {
+        certificate = &lambda_;
+        dual = dual_iterate;
+        complementarity = complementarity_iterate;
+      }
+    }
 
     IterationSummary row;
     row.iteration = iteration;
@@ -248,7 +277,7 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
     summary_->complementarity = complementarity;
     summary_->final_mu = mu_;
     result->x = x_;
-    result->multipliers = lambda_plus_;
+    result->multipliers = *certificate;
 
     if (options_.minimizer_progress_to_stdout) {
       if (iteration == 0) {
@@ -298,13 +327,15 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
     }
 
     // BCL outer update once the subproblem is solved to ω.
-    for (int update = 0; update < 8; ++update) {
+    for (int update = 0; m_ > 0 && update < 8; ++update) {
       const double inner = InfNorm(LagrangianGradient(lambda_plus_));
       if (inner > omega_) break;
       ++outer_iterations;
       Vector projected_shift;
       Project(c + mu_ * lambda_plus_, &projected_shift);
       const double progress = InfNorm(c - projected_shift);
+      const double previous_progress = last_progress_;
+      last_progress_ = progress;
       if (progress <= eta_) {
         lambda_e_ = lambda_plus_;
         lambda_ = lambda_plus_;
@@ -312,6 +343,14 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
                         options_.primal_tolerance);
         omega_ = std::max(omega_ * std::pow(mu_, options_.omega_exponent),
                           options_.dual_tolerance);
+        x_e_ = x_;
+      } else if (progress <=
+                 options_.mu_keep_progress_ratio * previous_progress) {
+        // The constraints improved fast at this μ: the multiplier update is
+        // working, so keep μ (shrinking it only worsens conditioning) and
+        // keep the tolerances.
+        lambda_e_ = lambda_plus_;
+        lambda_ = lambda_plus_;
         x_e_ = x_;
       } else {
         if (mu_ <= options_.mu_min) {

@@ -145,6 +145,11 @@ bool Solver::Options::IsValid(std::string* error) const {
   check.Finite("mu_init", mu_init);
   check.AtLeastField("mu_init", mu_init, "mu_min", mu_min);
   check.InOpenInterval("mu_update_factor", mu_update_factor, 0.0, 1.0);
+  check.NonNegative("mu_keep_progress_ratio", mu_keep_progress_ratio);
+  check.Require(mu_keep_progress_ratio < 1.0,
+                "mu_keep_progress_ratio = " +
+                    std::to_string(mu_keep_progress_ratio) +
+                    " must be less than 1.");
   check.NonNegative("rho", rho);
   check.Finite("rho", rho);
   check.Positive("eta_init", eta_init);

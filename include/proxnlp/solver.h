@@ -60,6 +60,11 @@ struct Solver {
     // μ ← max(μ · mu_update_factor, mu_min) when the constraints did not
     // improve enough in an outer iteration.
     double mu_update_factor = 0.01;
+    // Progress-driven penalty: when an outer iteration fails the η test
+    // but the constraint progress measure ‖c − Π_C(c + μλ)‖∞ fell below
+    // this fraction of its previous value, the multipliers are updated and
+    // μ is kept. 0 gives the classic BCL rule (μ shrinks on every failure).
+    double mu_keep_progress_ratio = 0.25;
     // Primal proximal weight ρ: adds ρ/2 ‖x ⊖ x_e‖² to each subproblem
     // (0 disables it).
     double rho = 0.0;
