@@ -121,6 +121,15 @@ class ProblemImpl {
   int num_objective_term_calls_ = 0;
 };
 
+// The solver's way to the storage of a Problem, which the public class
+// keeps private.
+class ProblemAccess {
+ public:
+  static const ProblemImpl& Impl(const Problem& problem) {
+    return *problem.impl_;
+  }
+};
+
 }  // namespace proxnlp::internal
 
 #endif  // PROXNLP_SRC_PROBLEM_IMPL_H_

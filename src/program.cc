@@ -46,7 +46,7 @@ class ProgramBuilder {
       program_->num_residuals += block.num_rows;
       program_->residual_blocks.push_back(std::move(block));
     }
-    const ProblemImpl& impl = *problem_->impl();
+    const ProblemImpl& impl = ProblemAccess::Impl(*problem_);
     int row = 0;
     for (size_t i = 0; i < impl.constraint_blocks().size(); ++i) {
       ConstraintBlock* source = impl.constraint_blocks()[i].get();

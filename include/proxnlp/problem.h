@@ -17,6 +17,7 @@ namespace proxnlp {
 namespace internal {
 class ConstraintBlock;
 class ObjectiveTerm;
+class ProblemAccess;
 class ProblemImpl;
 }  // namespace internal
 
@@ -143,11 +144,8 @@ class Problem {
   // which rule (all recorded misuses, one per line).
   bool IsValid(std::string* error) const;
 
-  // For the solver.
-  internal::ProblemImpl* impl() { return impl_.get(); }
-  const internal::ProblemImpl* impl() const { return impl_.get(); }
-
  private:
+  friend class internal::ProblemAccess;
   std::unique_ptr<internal::ProblemImpl> impl_;
 };
 
