@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <unordered_map>
 
 #include "ceres/problem.h"
@@ -117,7 +118,7 @@ class ProgramBuilder {
       FunctionParameter parameter;
       parameter.size = objective_->ParameterBlockSize(values);
       int variable = -1;
-      if (!VariableIndex(values, &variable, error)) {
+      if (!VariableIndex(values, block->name, &variable, error)) {
         *error = block->name + ": " + *error;
         return false;
       }
@@ -129,7 +130,8 @@ class ProgramBuilder {
   }
 
   // Finds or creates the variable for `values`; -1 for a constant block.
-  bool VariableIndex(double* values, int* index, std::string* error) {
+  bool VariableIndex(double* values, const std::string& user, int* index,
+                     std::string* error) {
     auto found = index_of_.find(values);
     if (found != index_of_.end()) {
       *index = found->second;
@@ -164,6 +166,7 @@ class ProgramBuilder {
     *index = static_cast<int>(program_->variables.size());
     index_of_[values] = *index;
     program_->variables.push_back(variable);
+    first_user_.push_back(user);
     return true;
   }
 
@@ -179,13 +182,11 @@ class ProgramBuilder {
       if (lo == -kInfinity && hi == kInfinity) continue;
       if (!(lo <= hi)) {
         if (error->empty()) {
-          *error = "parameter block at " +
-                   std::to_string(reinterpret_cast<uintptr_t>(
-                       variable.user_values)) +
-                   " (variable #" + std::to_string(v + 1) + ", size " +
-                   std::to_string(variable.ambient_size) + "): lower bound " +
-                   std::to_string(lo) + " > upper bound " + std::to_string(hi) +
-                   " at coordinate " + std::to_string(k);
+          std::ostringstream message;
+          message << "the parameter block of size " << variable.ambient_size
+                  << " first used by " << first_user_[v] << " has lower bound "
+                  << lo << " > upper bound " << hi << " at coordinate " << k;
+          *error = message.str();
         }
         return;
       }
@@ -214,6 +215,8 @@ class ProgramBuilder {
   ceres::Problem* objective_;
   Program* program_;
   std::unordered_map<const double*, int> index_of_;
+  // Per variable: the first block that uses it, for messages.
+  std::vector<std::string> first_user_;
 };
 
 }  // namespace

@@ -79,9 +79,10 @@ bool ProblemWasBuilt(const Solver::Summary& summary) {
   return summary.num_parameter_blocks >= 0;
 }
 
+// True once the starting point was evaluated: before that the costs and
+// infeasibilities are unset.
 bool MinimizerRan(const Solver::Summary& summary) {
-  return !summary.iterations.empty() || summary.num_iterations > 0 ||
-         summary.minimizer_time_in_seconds >= 0.0;
+  return !summary.iterations.empty() || summary.num_iterations > 0;
 }
 
 }  // namespace

@@ -413,8 +413,8 @@ TEST(Program, InconsistentBoundsAreAnErrorNamingTheBlock) {
   Program program;
   std::string error;
   EXPECT_FALSE(BuildProgram(&problem, &program, &error));
-  EXPECT_THAT(error, HasSubstr("variable #1"));
-  EXPECT_THAT(error, HasSubstr("coordinate 1"));
+  EXPECT_THAT(error, HasSubstr("first used by residual block #1"));
+  EXPECT_THAT(error, HasSubstr("lower bound 3 > upper bound 2 at coordinate 1"));
 }
 
 TEST(Program, BlocksFirstSeenInConstraintsOrTermsJoinTheCeresProblem) {
