@@ -4,10 +4,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 
+#include "constraint_projector.h"
 #include "kkt_solver.h"
-#include "line_search_interpolation.h"
+#include "line_search.h"
 
 namespace proxnlp::internal {
 namespace {
@@ -24,6 +26,13 @@ double InfNorm(const Vector& v) {
   return v.size() == 0 ? 0.0 : v.lpNorm<Eigen::Infinity>();
 }
 
+// Residuals of the original problem's KKT conditions for a multiplier
+// estimate.
+struct KktResiduals {
+  double dual = 0.0;             // ‖∇F + Jᵀλ‖∞
+  double complementarity = 0.0;  // ‖c − Π_C(c + λ)‖∞
+};
+
 class PdalMinimizer {
  public:
   PdalMinimizer(const Solver::Options& options, LinearSolverType solver_type,
@@ -33,96 +42,75 @@ class PdalMinimizer {
         solver_type_(solver_type),
         program_(program),
         evaluator_(evaluator),
+        projector_(program),
         start_time_(start_time),
         summary_(summary),
         n_(program.num_tangent),
-        m_(program.num_constraints) {}
+        m_(program.num_constraints),
+        quasi_newton_(options.hessian_approximation ==
+                      HessianApproximation::BFGS) {}
 
   void Run(const Vector& x0, const Vector& lambda0, MinimizerResult* result);
 
  private:
-  // Π_C, Π_N and the active set of the constraint vector, block by block.
-  void Project(const Vector& z, Vector* projection) const {
-    projection->resize(m_);
-    for (const FunctionBlock& block : program_.constraint_blocks) {
-      block.set->Project(z.data() + block.row_offset, block.num_rows,
-                         projection->data() + block.row_offset);
-    }
-  }
-  void ProjectOnNormalCone(const Vector& z, Vector* normal) const {
-    normal->resize(m_);
-    for (const FunctionBlock& block : program_.constraint_blocks) {
-      block.set->ProjectOnNormalCone(z.data() + block.row_offset,
-                                     block.num_rows,
-                                     normal->data() + block.row_offset);
-    }
-  }
-  void ComputeActiveSet(const Vector& z, std::vector<bool>* active) const {
-    active->assign(m_, false);
-    std::unique_ptr<bool[]> buffer(new bool[std::max(1, m_)]);
-    for (const FunctionBlock& block : program_.constraint_blocks) {
-      block.set->ComputeActiveSet(z.data() + block.row_offset, block.num_rows,
-                                  buffer.get() + block.row_offset);
-    }
-    for (int i = 0; i < m_; ++i) (*active)[i] = buffer[i];
+  // The last accepted step, for the iteration log.
+  struct StepInfo {
+    double step_size = 0.0;
+    double step_norm = 0.0;
+    double regularization = 0.0;
+    int line_search_evaluations = 0;
+  };
+
+  bool Evaluate(std::string* error) {
+    return evaluator_->EvaluateDerivatives(x_.data(), lambda_, error);
   }
 
-  // ‖c − Π_C(c)‖∞.
-  double Violation(const Vector& c) const {
-    Vector normal;
-    ProjectOnNormalCone(c, &normal);
-    return InfNorm(normal);
+  // From the evaluation at x_: s = c + μλ_e, λ⁺ = Π_N(s)/μ, active set.
+  void UpdateShiftedConstraints() {
+    shifted_ = evaluator_->constraints() + mu_ * lambda_e_;
+    projector_.ProjectOnNormalCone(shifted_, &normal_);
+    lambda_plus_ = normal_ / mu_;
+    projector_.ComputeActiveSet(shifted_, &active_);
+  }
+
+  // Without the proximal term: these are the original problem's residuals.
+  KktResiduals ComputeKktResiduals(const Vector& c,
+                                   const Vector& lambda) const {
+    Vector g = evaluator_->gradient();
+    if (m_ > 0) g.noalias() += evaluator_->jacobian().transpose() * lambda;
+    Vector projected;
+    projector_.Project(c + lambda, &projected);
+    return {InfNorm(g), InfNorm(c - projected)};
+  }
+
+  // x ⊖ x_e, scaled by ρ: the gradient of the proximal term (zero without).
+  Vector ProximalGradient(const Vector& x) const {
+    Vector delta = Vector::Zero(n_);
+    if (options_.rho > 0.0) {
+      evaluator_->Minus(x.data(), x_e_.data(), delta.data());
+      delta *= options_.rho;
+    }
+    return delta;
   }
 
   // pdAL merit at (F, c, λ) for the current μ and λ_e.
   double Merit(double cost, const Vector& c, const Vector& lambda,
                const Vector& x) const {
     Vector normal;
-    ProjectOnNormalCone(c + mu_ * lambda_e_, &normal);
+    projector_.ProjectOnNormalCone(c + mu_ * lambda_e_, &normal);
     double merit = cost + (0.5 / mu_) * normal.squaredNorm() +
                    (0.5 / mu_) * (normal - mu_ * lambda).squaredNorm();
-    if (options_.rho > 0.0) merit += 0.5 * options_.rho * ProxDistance(x);
-    return merit;
-  }
-
-  double ProxDistance(const Vector& x) const {
-    Vector delta(n_);
-    if (!evaluator_->Minus(x.data(), x_e_.data(), delta.data())) {
-      return std::numeric_limits<double>::infinity();
+    if (options_.rho > 0.0) {
+      merit += 0.5 * ProximalGradient(x).squaredNorm() / options_.rho;
     }
-    return delta.squaredNorm();
-  }
-
-  // From the evaluation at x_: s = c + μλ_e, λ⁺ = Π_N(s)/μ, active set.
-  void UpdateShiftedConstraints() {
-    const Vector& c = evaluator_->constraints();
-    shifted_ = c + mu_ * lambda_e_;
-    ProjectOnNormalCone(shifted_, &normal_);
-    lambda_plus_ = normal_ / mu_;
-    ComputeActiveSet(shifted_, &active_);
-  }
-
-  // ‖∇F + Jᵀλ‖∞ (without the proximal term: this is the original
-  // problem's) and ‖c − Π_C(c + λ)‖∞.
-  void KktResiduals(const Vector& c, const Vector& lambda, double* dual,
-                    double* complementarity) const {
-    Vector g = evaluator_->gradient();
-    if (m_ > 0) g.noalias() += evaluator_->jacobian().transpose() * lambda;
-    *dual = InfNorm(g);
-    Vector projected;
-    Project(c + lambda, &projected);
-    *complementarity = InfNorm(c - projected);
+    return merit;
   }
 
   // ∇F + Jᵀλ (+ the proximal term).
   Vector LagrangianGradient(const Vector& lambda) const {
     Vector g = evaluator_->gradient();
     if (m_ > 0) g.noalias() += evaluator_->jacobian().transpose() * lambda;
-    if (options_.rho > 0.0) {
-      Vector delta(n_);
-      evaluator_->Minus(x_.data(), x_e_.data(), delta.data());
-      g += options_.rho * delta;
-    }
+    if (options_.rho > 0.0) g += ProximalGradient(x_);
     return g;
   }
 
@@ -132,32 +120,33 @@ class PdalMinimizer {
     omega_ = std::max(options_.omega_init * mu_, options_.dual_tolerance);
   }
 
-  // BFGS: writes the dense model into the Hessian's (full lower) pattern.
-  void WriteQuasiNewtonHessian() {
-    Evaluator::SparseMatrix* h = evaluator_->mutable_hessian();
-    for (int col = 0; col < h->outerSize(); ++col) {
-      for (Evaluator::SparseMatrix::InnerIterator it(*h, col); it; ++it) {
-        it.valueRef() = bfgs_(it.row(), col);
-      }
-    }
-  }
-  void UpdateQuasiNewton(const Vector& s, const Vector& y) {
-    // Powell's damping keeps the model positive definite.
-    const Vector bs = bfgs_ * s;
-    const double sbs = s.dot(bs);
-    const double sy = s.dot(y);
-    if (!(sbs > 0.0)) return;
-    double theta = 1.0;
-    if (sy < 0.2 * sbs) theta = 0.8 * sbs / (sbs - sy);
-    const Vector r = theta * y + (1.0 - theta) * bs;
-    const double sr = s.dot(r);
-    if (!(sr > 0.0)) return;
-    bfgs_ += r * r.transpose() / sr - bs * bs.transpose() / sbs;
-  }
+  // Appends the log row of the current iterate and updates the summary.
+  IterationSummary RecordIteration(int iteration, int outer_iterations,
+                                   const Vector& c, double violation,
+                                   const KktResiduals& kkt,
+                                   const StepInfo& step, double now,
+                                   double* previous_iteration_end);
 
-  bool Evaluate(std::string* error) {
-    return evaluator_->EvaluateDerivatives(x_.data(), lambda_, error);
-  }
+  // Callbacks and limits; true (after Terminate) when the run must stop.
+  bool StopRequested(const IterationSummary& row, double now);
+
+  // BCL outer updates while the subproblem is solved to ω. False (after
+  // Terminate) when the problem is found infeasible.
+  bool UpdateOuterLoop(const Vector& c, double violation,
+                       int* outer_iterations);
+
+  // Solves the pdAL Newton system at the current iterate.
+  bool ComputeNewtonStep(KktSolver* kkt, Vector* dx, Vector* dlambda,
+                         StepInfo* step);
+
+  // Armijo backtracking on the merit along (dx, dλ); on success x_trial_
+  // and lambda_trial_ hold the accepted point.
+  bool SearchAlongStep(const Vector& c, const Vector& dx,
+                       const Vector& dlambda, StepInfo* step);
+
+  // BFGS: writes the dense model into the Hessian's (full lower) pattern.
+  void WriteQuasiNewtonHessian();
+  void UpdateQuasiNewton(const Vector& s, const Vector& y);
 
   void Terminate(TerminationType type, const std::string& message) {
     summary_->termination_type = type;
@@ -165,16 +154,18 @@ class PdalMinimizer {
   }
 
   const Solver::Options& options_;
-  LinearSolverType solver_type_;
+  const LinearSolverType solver_type_;
   const Program& program_;
   Evaluator* evaluator_;
-  double start_time_;
+  ConstraintProjector projector_;
+  const double start_time_;
   Solver::Summary* summary_;
   const int n_;
   const int m_;
+  const bool quasi_newton_;
 
-  Vector x_, x_e_;
-  Vector lambda_, lambda_e_, lambda_plus_;
+  Vector x_, x_e_, x_trial_;
+  Vector lambda_, lambda_e_, lambda_plus_, lambda_trial_;
   Vector shifted_, normal_;
   std::vector<bool> active_;
   double mu_ = 0.0;
@@ -182,8 +173,239 @@ class PdalMinimizer {
   double omega_ = 0.0;
   // Constraint progress measure at the last outer iteration.
   double last_progress_ = std::numeric_limits<double>::infinity();
+  double linear_solver_time_ = 0.0;
   Eigen::MatrixXd bfgs_;
 };
+
+IterationSummary PdalMinimizer::RecordIteration(
+    int iteration, int outer_iterations, const Vector& c, double violation,
+    const KktResiduals& kkt, const StepInfo& step, double now,
+    double* previous_iteration_end) {
+  IterationSummary row;
+  row.iteration = iteration;
+  row.outer_iteration = outer_iterations;
+  row.cost = evaluator_->cost();
+  row.merit = Merit(row.cost, c, lambda_, x_);
+  row.primal_infeasibility = violation;
+  row.dual_infeasibility = kkt.dual;
+  row.step_norm = step.step_norm;
+  row.step_size = step.step_size;
+  row.regularization = step.regularization;
+  row.mu = mu_;
+  row.line_search_evaluations = step.line_search_evaluations;
+  row.iteration_time_in_seconds = now - *previous_iteration_end;
+  row.cumulative_time_in_seconds = now - start_time_;
+  *previous_iteration_end = now;
+
+  summary_->iterations.push_back(row);
+  summary_->num_iterations = iteration;
+  summary_->final_cost = row.cost;
+  summary_->primal_infeasibility = violation;
+  summary_->dual_infeasibility = kkt.dual;
+  summary_->complementarity = kkt.complementarity;
+  summary_->final_mu = mu_;
+
+  if (options_.minimizer_progress_to_stdout) {
+    if (iteration == 0) {
+      std::printf(
+          "iter      cost         primal      dual        mu        "
+          "step      reg       outer  time\n");
+    }
+    std::printf("%4d  % .6e  %.2e  %.2e  %.2e  %.2e  %.2e  %4d  %.2e\n",
+                iteration, row.cost, violation, kkt.dual, mu_, row.step_size,
+                row.regularization, outer_iterations,
+                row.cumulative_time_in_seconds);
+  }
+  return row;
+}
+
+bool PdalMinimizer::StopRequested(const IterationSummary& row, double now) {
+  for (IterationCallback* callback : options_.callbacks) {
+    const CallbackReturnType answer = (*callback)(row);
+    if (answer == ceres::SOLVER_ABORT) {
+      Terminate(TerminationType::USER_FAILURE,
+                "User callback returned SOLVER_ABORT.");
+      return true;
+    }
+    if (answer == ceres::SOLVER_TERMINATE_SUCCESSFULLY) {
+      Terminate(TerminationType::USER_SUCCESS,
+                "User callback returned SOLVER_TERMINATE_SUCCESSFULLY.");
+      return true;
+    }
+  }
+  if (row.iteration >= options_.max_num_iterations) {
+    Terminate(TerminationType::NO_CONVERGENCE,
+              "Maximum number of iterations reached.");
+    return true;
+  }
+  if (now - start_time_ >= options_.max_solver_time_in_seconds) {
+    Terminate(TerminationType::NO_CONVERGENCE, "Maximum solver time reached.");
+    return true;
+  }
+  return false;
+}
+
+bool PdalMinimizer::UpdateOuterLoop(const Vector& c, double violation,
+                                    int* outer_iterations) {
+  // A few updates may follow each other at one iterate (a subproblem that
+  // is already solved for the new multipliers); the cap keeps μ = μ_min
+  // from looping.
+  constexpr int kMaxUpdatesPerIteration = 8;
+  for (int update = 0; m_ > 0 && update < kMaxUpdatesPerIteration; ++update) {
+    if (InfNorm(LagrangianGradient(lambda_plus_)) > omega_) return true;
+    ++*outer_iterations;
+    Vector projected_shift;
+    projector_.Project(c + mu_ * lambda_plus_, &projected_shift);
+    const double progress = InfNorm(c - projected_shift);
+    const double previous_progress = last_progress_;
+    last_progress_ = progress;
+    if (progress <= eta_) {
+      lambda_e_ = lambda_plus_;
+      lambda_ = lambda_plus_;
+      eta_ = std::max(eta_ * std::pow(mu_, options_.eta_exponent),
+                      options_.primal_tolerance);
+      omega_ = std::max(omega_ * std::pow(mu_, options_.omega_exponent),
+                        options_.dual_tolerance);
+      x_e_ = x_;
+    } else if (progress <=
+               options_.mu_keep_progress_ratio * previous_progress) {
+      // The constraints improved fast at this μ: the multiplier update is
+      // working, so keep μ (shrinking it only worsens conditioning) and the
+      // tolerances.
+      lambda_e_ = lambda_plus_;
+      lambda_ = lambda_plus_;
+      x_e_ = x_;
+    } else if (mu_ > options_.mu_min) {
+      mu_ = std::max(mu_ * options_.mu_update_factor, options_.mu_min);
+      ResetTolerances();
+    } else {
+      // μ cannot shrink: if the violation is stationary for ½‖c − Π_C(c)‖²,
+      // no feasible point is reachable from here.
+      Vector normal;
+      projector_.ProjectOnNormalCone(c, &normal);
+      const double stationarity =
+          InfNorm(evaluator_->jacobian().transpose() * normal);
+      if (stationarity <= options_.dual_tolerance) {
+        Terminate(TerminationType::INFEASIBLE,
+                  "Converged to a stationary point of the constraint "
+                  "violation that is not feasible (violation " +
+                      std::to_string(violation) + ").");
+        return false;
+      }
+      return true;
+    }
+    UpdateShiftedConstraints();
+  }
+  return true;
+}
+
+bool PdalMinimizer::ComputeNewtonStep(KktSolver* kkt, Vector* dx,
+                                      Vector* dlambda, StepInfo* step) {
+  Vector r_x = evaluator_->gradient();
+  Vector lambda_active = lambda_;
+  for (int i = 0; i < m_; ++i) {
+    if (!active_[i]) lambda_active[i] = 0.0;
+  }
+  if (m_ > 0) {
+    r_x.noalias() += evaluator_->jacobian().transpose() * lambda_active;
+  }
+  if (options_.rho > 0.0) {
+    r_x += ProximalGradient(x_);
+    Evaluator::SparseMatrix* h = evaluator_->mutable_hessian();
+    for (int index : evaluator_->hessian_diagonal()) {
+      h->valuePtr()[index] += options_.rho;
+    }
+  }
+  const Vector r_lambda = mu_ * (lambda_plus_ - lambda_);
+  KktSolveStats stats;
+  std::string error;
+  const double start = Now();
+  const bool solved =
+      kkt->Solve(evaluator_->hessian(), evaluator_->jacobian(), active_, mu_,
+                 r_x, r_lambda, dx, dlambda, &stats, &error);
+  linear_solver_time_ += Now() - start;
+  summary_->num_factorizations += stats.num_factorizations;
+  if (!solved) {
+    Terminate(TerminationType::FAILURE,
+              "Numerical breakdown in the linear solver: " + error);
+    return false;
+  }
+  step->regularization = stats.regularization;
+  return true;
+}
+
+bool PdalMinimizer::SearchAlongStep(const Vector& c, const Vector& dx,
+                                    const Vector& dlambda, StepInfo* step) {
+  // ∇_x M = ∇F + Jᵀλ⁺ + J_Aᵀ(λ⁺ − λ) (+ prox), ∇_λ M = −μ(λ⁺ − λ).
+  Vector weights = 2.0 * lambda_plus_ - lambda_;
+  for (int i = 0; i < m_; ++i) {
+    if (!active_[i]) weights[i] = lambda_plus_[i];
+  }
+  Vector merit_gradient = evaluator_->gradient();
+  if (m_ > 0) {
+    merit_gradient.noalias() += evaluator_->jacobian().transpose() * weights;
+  }
+  if (options_.rho > 0.0) merit_gradient += ProximalGradient(x_);
+  const double directional_derivative =
+      merit_gradient.dot(dx) - mu_ * (lambda_plus_ - lambda_).dot(dlambda);
+  const double merit0 = Merit(evaluator_->cost(), c, lambda_, x_);
+
+  x_trial_.resize(x_.size());
+  Vector c_trial;
+  auto merit_at = [&](double alpha) {
+    double cost_trial = 0.0;
+    const Vector scaled_step = alpha * dx;
+    if (!evaluator_->Plus(x_.data(), scaled_step.data(), x_trial_.data()) ||
+        !evaluator_->EvaluateValues(x_trial_.data(), &cost_trial, &c_trial,
+                                    nullptr)) {
+      return std::numeric_limits<double>::infinity();
+    }
+    lambda_trial_ = lambda_ + alpha * dlambda;
+    return Merit(cost_trial, c_trial, lambda_trial_, x_trial_);
+  };
+  LineSearchOptions line_search_options;
+  line_search_options.armijo_c1 = options_.armijo_c1;
+  line_search_options.min_contraction = options_.line_search_min_contraction;
+  line_search_options.max_contraction = options_.line_search_max_contraction;
+  line_search_options.min_step_size = options_.min_step_size;
+  const LineSearchResult search = ArmijoBacktracking(
+      line_search_options, merit0, directional_derivative, merit_at);
+  summary_->num_line_search_evaluations += search.num_evaluations;
+  step->line_search_evaluations = search.num_evaluations;
+  if (search.step_size == 0.0) {
+    Terminate(TerminationType::FAILURE,
+              "Line search failed: every trial point down to step " +
+                  std::to_string(options_.min_step_size) +
+                  " failed to evaluate or was not finite.");
+    return false;
+  }
+  step->step_size = search.step_size;
+  step->step_norm = search.step_size * InfNorm(dx);
+  return true;
+}
+
+void PdalMinimizer::WriteQuasiNewtonHessian() {
+  Evaluator::SparseMatrix* h = evaluator_->mutable_hessian();
+  for (int col = 0; col < h->outerSize(); ++col) {
+    for (Evaluator::SparseMatrix::InnerIterator it(*h, col); it; ++it) {
+      it.valueRef() = bfgs_(it.row(), col);
+    }
+  }
+}
+
+void PdalMinimizer::UpdateQuasiNewton(const Vector& s, const Vector& y) {
+  // Powell's damping keeps the model positive definite.
+  const Vector bs = bfgs_ * s;
+  const double sbs = s.dot(bs);
+  const double sy = s.dot(y);
+  if (!(sbs > 0.0)) return;
+  double theta = 1.0;
+  if (sy < 0.2 * sbs) theta = 0.8 * sbs / (sbs - sy);
+  const Vector r = theta * y + (1.0 - theta) * bs;
+  const double sr = s.dot(r);
+  if (!(sr > 0.0)) return;
+  bfgs_ += r * r.transpose() / sr - bs * bs.transpose() / sbs;
+}
 
 void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
                         MinimizerResult* result) {
@@ -193,9 +415,7 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
   lambda_e_ = lambda0;
   mu_ = options_.mu_init;
   ResetTolerances();
-  const bool quasi_newton =
-      options_.hessian_approximation == HessianApproximation::BFGS;
-  if (quasi_newton) bfgs_ = Eigen::MatrixXd::Identity(n_, n_);
+  if (quasi_newton_) bfgs_ = Eigen::MatrixXd::Identity(n_, n_);
 
   KktSolverOptions kkt_options;
   kkt_options.type = solver_type_;
@@ -211,319 +431,88 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
     Terminate(TerminationType::FAILURE, "Linear solver setup failed: " + error);
     return;
   }
-
   if (!Evaluate(&error)) {
     Terminate(TerminationType::FAILURE,
               "Evaluation at the initial point failed: " + error);
     return;
   }
   summary_->initial_cost = evaluator_->cost();
-  if (quasi_newton) WriteQuasiNewtonHessian();
+  if (quasi_newton_) WriteQuasiNewtonHessian();
 
-  double linear_solver_time = 0.0;
-  double last_step_size = 0.0, last_step_norm = 0.0, last_regularization = 0.0;
-  int last_line_search_evaluations = 0;
+  StepInfo step;
   double previous_iteration_end = Now();
-  Vector lambda_result = lambda_;
   int outer_iterations = 0;
-  bool done = false;
-
-  for (int iteration = 0; !done; ++iteration) {
+  for (int iteration = 0;; ++iteration) {
     UpdateShiftedConstraints();
     // A copy: line-search trials overwrite the evaluator's values.
     const Vector c = evaluator_->constraints();
-    const double violation = Violation(c);
+    const double violation = projector_.Violation(c);
     // Two multiplier estimates certify optimality: λ⁺ = Π_N(c + μλ_e)/μ and
     // the dual iterate λ. λ⁺ is exact in the limit but carries the rounding
     // error of c amplified by 1/μ, which dominates once μ is tiny; λ is
     // smooth. Report the better certificate; both are checked in full.
     const Vector* certificate = &lambda_plus_;
-    double dual = 0.0, complementarity = 0.0;
-    KktResiduals(c, lambda_plus_, &dual, &complementarity);
+    KktResiduals kkt_residuals = ComputeKktResiduals(c, lambda_plus_);
     if (m_ > 0) {
-      double dual_iterate = 0.0, complementarity_iterate = 0.0;
-      KktResiduals(c, lambda_, &dual_iterate, &complementarity_iterate);
-      if (std::max(dual_iterate / options_.dual_tolerance,
-                   complementarity_iterate / options_.primal_tolerance) <
-          std::max(dual / options_.dual_tolerance,
-                   complementarity / options_.primal_tolerance)) {
+      const KktResiduals with_iterate = ComputeKktResiduals(c, lambda_);
+      auto scaled = [&](const KktResiduals& r) {
+        return std::max(r.dual / options_.dual_tolerance,
+                        r.complementarity / options_.primal_tolerance);
+      };
+      if (scaled(with_iterate) < scaled(kkt_residuals)) {
         certificate = &lambda_;
-        dual = dual_iterate;
-        complementarity = complementarity_iterate;
+        kkt_residuals = with_iterate;
       }
     }
-
-    IterationSummary row;
-    row.iteration = iteration;
-    row.outer_iteration = outer_iterations;
-    row.cost = evaluator_->cost();
-    row.merit = Merit(row.cost, c, lambda_, x_);
-    row.primal_infeasibility = violation;
-    row.dual_infeasibility = dual;
-    row.step_norm = last_step_norm;
-    row.step_size = last_step_size;
-    row.regularization = last_regularization;
-    row.mu = mu_;
-    row.line_search_evaluations = last_line_search_evaluations;
     const double now = Now();
-    row.iteration_time_in_seconds = now - previous_iteration_end;
-    row.cumulative_time_in_seconds = now - start_time_;
-    previous_iteration_end = now;
-    summary_->iterations.push_back(row);
-    summary_->num_iterations = iteration;
-    summary_->final_cost = row.cost;
-    summary_->primal_infeasibility = violation;
-    summary_->dual_infeasibility = dual;
-    summary_->complementarity = complementarity;
-    summary_->final_mu = mu_;
+    const IterationSummary row =
+        RecordIteration(iteration, outer_iterations, c, violation,
+                        kkt_residuals, step, now, &previous_iteration_end);
     result->x = x_;
     result->multipliers = *certificate;
 
-    if (options_.minimizer_progress_to_stdout) {
-      if (iteration == 0) {
-        std::printf(
-            "iter      cost         primal      dual        mu        "
-            "step      reg       outer  time\n");
-      }
-      std::printf(
-          "%4d  % .6e  %.2e  %.2e  %.2e  %.2e  %.2e  %4d  %.2e\n",
-          iteration, row.cost, violation, dual, mu_, row.step_size,
-          row.regularization, outer_iterations, row.cumulative_time_in_seconds);
-    }
-
     if (violation <= options_.primal_tolerance &&
-        complementarity <= options_.primal_tolerance &&
-        dual <= options_.dual_tolerance) {
+        kkt_residuals.complementarity <= options_.primal_tolerance &&
+        kkt_residuals.dual <= options_.dual_tolerance) {
       Terminate(TerminationType::CONVERGENCE,
                 "Primal and dual infeasibility below tolerance.");
       break;
     }
-    bool stop_by_callback = false;
-    for (IterationCallback* callback : options_.callbacks) {
-      const CallbackReturnType answer = (*callback)(row);
-      if (answer == ceres::SOLVER_ABORT) {
-        Terminate(TerminationType::USER_FAILURE,
-                  "User callback returned SOLVER_ABORT.");
-        stop_by_callback = true;
-        break;
-      }
-      if (answer == ceres::SOLVER_TERMINATE_SUCCESSFULLY) {
-        Terminate(TerminationType::USER_SUCCESS,
-                  "User callback returned SOLVER_TERMINATE_SUCCESSFULLY.");
-        stop_by_callback = true;
-        break;
-      }
-    }
-    if (stop_by_callback) break;
-    if (iteration >= options_.max_num_iterations) {
-      Terminate(TerminationType::NO_CONVERGENCE,
-                "Maximum number of iterations reached.");
-      break;
-    }
-    if (now - start_time_ >= options_.max_solver_time_in_seconds) {
-      Terminate(TerminationType::NO_CONVERGENCE,
-                "Maximum solver time reached.");
-      break;
-    }
+    if (StopRequested(row, now)) break;
+    if (!UpdateOuterLoop(c, violation, &outer_iterations)) break;
 
-    // BCL outer update once the subproblem is solved to ω.
-    for (int update = 0; m_ > 0 && update < 8; ++update) {
-      const double inner = InfNorm(LagrangianGradient(lambda_plus_));
-      if (inner > omega_) break;
-      ++outer_iterations;
-      Vector projected_shift;
-      Project(c + mu_ * lambda_plus_, &projected_shift);
-      const double progress = InfNorm(c - projected_shift);
-      const double previous_progress = last_progress_;
-      last_progress_ = progress;
-      if (progress <= eta_) {
-        lambda_e_ = lambda_plus_;
-        lambda_ = lambda_plus_;
-        eta_ = std::max(eta_ * std::pow(mu_, options_.eta_exponent),
-                        options_.primal_tolerance);
-        omega_ = std::max(omega_ * std::pow(mu_, options_.omega_exponent),
-                          options_.dual_tolerance);
-        x_e_ = x_;
-      } else if (progress <=
-                 options_.mu_keep_progress_ratio * previous_progress) {
-        // The constraints improved fast at this μ: the multiplier update is
-        // working, so keep μ (shrinking it only worsens conditioning) and
-        // keep the tolerances.
-        lambda_e_ = lambda_plus_;
-        lambda_ = lambda_plus_;
-        x_e_ = x_;
-      } else {
-        if (mu_ <= options_.mu_min) {
-          // μ cannot shrink: if the violation is stationary for ½‖c − Π_C(c)‖²,
-          // no feasible point is reachable from here.
-          Vector normal;
-          ProjectOnNormalCone(c, &normal);
-          const double stationarity =
-              m_ > 0 ? InfNorm(evaluator_->jacobian().transpose() * normal)
-                     : 0.0;
-          if (stationarity <= options_.dual_tolerance) {
-            Terminate(TerminationType::INFEASIBLE,
-                      "Converged to a stationary point of the constraint "
-                      "violation that is not feasible (violation " +
-                          std::to_string(violation) + ").");
-            done = true;
-          }
-          break;
-        }
-        mu_ = std::max(mu_ * options_.mu_update_factor, options_.mu_min);
-        ResetTolerances();
-      }
-      UpdateShiftedConstraints();
-    }
-    if (done) break;
-
-    // Newton step on the pdAL optimality system.
-    Vector r_x = evaluator_->gradient();
-    Vector lambda_active = lambda_;
-    for (int i = 0; i < m_; ++i) {
-      if (!active_[i]) lambda_active[i] = 0.0;
-    }
-    if (m_ > 0) r_x.noalias() += evaluator_->jacobian().transpose() * lambda_active;
-    if (options_.rho > 0.0) {
-      Vector delta(n_);
-      evaluator_->Minus(x_.data(), x_e_.data(), delta.data());
-      r_x += options_.rho * delta;
-      Evaluator::SparseMatrix* h = evaluator_->mutable_hessian();
-      for (int index : evaluator_->hessian_diagonal()) {
-        h->valuePtr()[index] += options_.rho;
-      }
-    }
-    const Vector r_lambda = mu_ * (lambda_plus_ - lambda_);
     Vector dx, dlambda;
-    KktSolveStats stats;
-    const double linear_start = Now();
-    const bool solved =
-        kkt->Solve(evaluator_->hessian(), evaluator_->jacobian(), active_, mu_,
-                   r_x, r_lambda, &dx, &dlambda, &stats, &error);
-    linear_solver_time += Now() - linear_start;
-    summary_->num_factorizations += stats.num_factorizations;
-    if (!solved) {
-      Terminate(TerminationType::FAILURE,
-                "Numerical breakdown in the linear solver: " + error);
-      break;
-    }
-    last_regularization = stats.regularization;
-
-    // Armijo backtracking on the merit along (dx, dλ).
-    Vector lambda_gradient_weights = 2.0 * lambda_plus_ - lambda_;
-    for (int i = 0; i < m_; ++i) {
-      if (!active_[i]) lambda_gradient_weights[i] = lambda_plus_[i];
-    }
-    Vector merit_gradient = evaluator_->gradient();
-    if (m_ > 0) {
-      merit_gradient.noalias() +=
-          evaluator_->jacobian().transpose() * lambda_gradient_weights;
-    }
-    if (options_.rho > 0.0) {
-      Vector delta(n_);
-      evaluator_->Minus(x_.data(), x_e_.data(), delta.data());
-      merit_gradient += options_.rho * delta;
-    }
-    const double directional_derivative =
-        merit_gradient.dot(dx) - mu_ * (lambda_plus_ - lambda_).dot(dlambda);
-    const double merit0 = Merit(evaluator_->cost(), c, lambda_, x_);
-
-    Vector x_trial(x_.size()), lambda_trial(m_), c_trial;
-    double alpha = 1.0;
-    double accepted_alpha = 0.0;
-    double previous_alpha = -1.0, previous_phi = 0.0;
-    int evaluations = 0;
-    for (;;) {
-      ++evaluations;
-      double cost_trial = 0.0;
-      double phi = std::numeric_limits<double>::infinity();
-      const Vector step = alpha * dx;
-      if (evaluator_->Plus(x_.data(), step.data(), x_trial.data()) &&
-          evaluator_->EvaluateValues(x_trial.data(), &cost_trial, &c_trial,
-                                     nullptr)) {
-        lambda_trial = lambda_ + alpha * dlambda;
-        phi = Merit(cost_trial, c_trial, lambda_trial, x_trial);
-      }
-      const bool finite = std::isfinite(phi);
-      // Near a solution the decrease is below the rounding error of the
-      // merit itself; a test without this slack rejects good steps there.
-      const double rounding_slack =
-          10.0 * std::numeric_limits<double>::epsilon() * std::abs(merit0);
-      if (finite && (directional_derivative >= 0.0 ||
-                     phi <= merit0 +
-                                options_.armijo_c1 * alpha *
-                                    directional_derivative +
-                                rounding_slack)) {
-        accepted_alpha = alpha;
-        break;
-      }
-      if (finite && alpha <= options_.min_step_size) {
-        // The merit is flat to rounding along the step: take it.
-        accepted_alpha = alpha;
-        break;
-      }
-      if (alpha <= options_.min_step_size) break;
-      double interpolated = -1.0;
-      if (finite && directional_derivative < 0.0) {
-        interpolated =
-            previous_alpha < 0.0
-                ? QuadraticInterpolationMinimizer(merit0,
-                                                  directional_derivative,
-                                                  alpha, phi)
-                : CubicInterpolationMinimizer(merit0, directional_derivative,
-                                              previous_alpha, previous_phi,
-                                              alpha, phi);
-        previous_alpha = alpha;
-        previous_phi = phi;
-      } else {
-        // A failed or non-finite trial carries no model information.
-        previous_alpha = -1.0;
-      }
-      alpha = SafeguardedStep(interpolated, alpha,
-                              options_.line_search_min_contraction,
-                              options_.line_search_max_contraction);
-    }
-    summary_->num_line_search_evaluations += evaluations;
-    last_line_search_evaluations = evaluations;
-    if (accepted_alpha == 0.0) {
-      Terminate(TerminationType::FAILURE,
-                "Line search failed: every trial point down to step " +
-                    std::to_string(options_.min_step_size) +
-                    " failed to evaluate or was not finite.");
-      break;
-    }
-    last_step_size = accepted_alpha;
-    last_step_norm = accepted_alpha * InfNorm(dx);
+    if (!ComputeNewtonStep(kkt.get(), &dx, &dlambda, &step)) break;
+    if (!SearchAlongStep(c, dx, dlambda, &step)) break;
 
     Vector gradient_old;
     Eigen::SparseMatrix<double> jacobian_old;
-    if (quasi_newton) {
+    if (quasi_newton_) {
       gradient_old = evaluator_->gradient();
       jacobian_old = evaluator_->jacobian();
     }
     const Vector x_old = x_;
-    x_ = x_trial;
-    lambda_ = lambda_trial;
+    x_ = x_trial_;
+    lambda_ = lambda_trial_;
     if (!Evaluate(&error)) {
       Terminate(TerminationType::FAILURE,
                 "Derivative evaluation failed at an accepted point: " + error);
-      x_ = x_old;
       break;
     }
-    if (quasi_newton) {
+    if (quasi_newton_) {
       Vector s(n_);
       evaluator_->Minus(x_.data(), x_old.data(), s.data());
       Vector y = evaluator_->gradient() - gradient_old;
       if (m_ > 0) {
-        y.noalias() += (evaluator_->jacobian() - jacobian_old).transpose() *
-                       lambda_;
+        y.noalias() +=
+            (evaluator_->jacobian() - jacobian_old).transpose() * lambda_;
       }
       UpdateQuasiNewton(s, y);
       WriteQuasiNewtonHessian();
     }
   }
   summary_->num_outer_iterations = outer_iterations;
-  summary_->linear_solver_time_in_seconds = linear_solver_time;
+  summary_->linear_solver_time_in_seconds = linear_solver_time_;
 }
 
 }  // namespace

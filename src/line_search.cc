@@ -1,0 +1,47 @@
+#include "line_search.h"
+
+#include <cmath>
+#include <limits>
+
+#include "line_search_interpolation.h"
+
+namespace proxnlp::internal {
+
+LineSearchResult ArmijoBacktracking(const LineSearchOptions& options,
+                                    double phi0, double dphi0,
+                                    const std::function<double(double)>& phi) {
+  LineSearchResult result;
+  const double rounding_slack =
+      10.0 * std::numeric_limits<double>::epsilon() * std::abs(phi0);
+  double alpha = 1.0;
+  double previous_alpha = -1.0, previous_phi = 0.0;
+  for (;;) {
+    ++result.num_evaluations;
+    const double value = phi(alpha);
+    const bool finite = std::isfinite(value);
+    if (finite &&
+        (dphi0 >= 0.0 || alpha <= options.min_step_size ||
+         value <= phi0 + options.armijo_c1 * alpha * dphi0 + rounding_slack)) {
+      result.step_size = alpha;
+      return result;
+    }
+    if (alpha <= options.min_step_size) return result;
+    double interpolated = -1.0;
+    if (finite) {
+      interpolated =
+          previous_alpha < 0.0
+              ? QuadraticInterpolationMinimizer(phi0, dphi0, alpha, value)
+              : CubicInterpolationMinimizer(phi0, dphi0, previous_alpha,
+                                            previous_phi, alpha, value);
+      previous_alpha = alpha;
+      previous_phi = value;
+    } else {
+      // A failed trial carries no model information.
+      previous_alpha = -1.0;
+    }
+    alpha = SafeguardedStep(interpolated, alpha, options.min_contraction,
+                            options.max_contraction);
+  }
+}
+
+}  // namespace proxnlp::internal

@@ -1,0 +1,39 @@
+// Backtracking Armijo line search on a one-dimensional merit φ(α).
+
+#ifndef PROXNLP_SRC_LINE_SEARCH_H_
+#define PROXNLP_SRC_LINE_SEARCH_H_
+
+#include <functional>
+
+namespace proxnlp::internal {
+
+struct LineSearchOptions {
+  double armijo_c1 = 1e-4;
+  double min_contraction = 0.1;
+  double max_contraction = 0.5;
+  double min_step_size = 1e-12;
+};
+
+struct LineSearchResult {
+  // The accepted step, or 0 when no trial down to min_step_size could be
+  // evaluated. The accepted step is always the last one `phi` was called
+  // with, so a caller may keep the state of that call.
+  double step_size = 0.0;
+  int num_evaluations = 0;
+};
+
+// Finds α with φ(α) ≤ φ(0) + c1 α φ'(0) + slack, trying α = 1 first and
+// backtracking by safeguarded quadratic (first) and cubic (later)
+// interpolation. `phi` returns +∞ (or any non-finite value) where the trial
+// point cannot be evaluated; such a trial is never accepted. The slack,
+// 10 ε |φ(0)|, accepts steps whose decrease is below the rounding error of φ
+// itself. A direction that is not a descent direction (φ'(0) ≥ 0) takes the
+// first finite trial. Below min_step_size the first finite trial is taken:
+// the merit is then flat to rounding along the direction.
+LineSearchResult ArmijoBacktracking(const LineSearchOptions& options,
+                                    double phi0, double dphi0,
+                                    const std::function<double(double)>& phi);
+
+}  // namespace proxnlp::internal
+
+#endif  // PROXNLP_SRC_LINE_SEARCH_H_

@@ -1,0 +1,82 @@
+#include "line_search.h"
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "gtest/gtest.h"
+
+namespace proxnlp::internal {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+TEST(ArmijoBacktracking, TakesTheFullStepOnAWellScaledQuadratic) {
+  // φ(α) = (α − 1)², minimum at the full step.
+  int calls = 0;
+  const LineSearchResult result = ArmijoBacktracking(
+      LineSearchOptions(), 1.0, -2.0, [&](double alpha) {
+        ++calls;
+        return (alpha - 1.0) * (alpha - 1.0);
+      });
+  EXPECT_EQ(result.step_size, 1.0);
+  EXPECT_EQ(result.num_evaluations, 1);
+  EXPECT_EQ(calls, 1);
+}
+
+TEST(ArmijoBacktracking, BacktracksToAStepThatSatisfiesArmijo) {
+  // φ(α) = (10α − 1)², minimum at α = 0.1; the full step increases φ.
+  LineSearchOptions options;
+  std::vector<double> trials;
+  auto phi = [&](double alpha) {
+    trials.push_back(alpha);
+    return (10.0 * alpha - 1.0) * (10.0 * alpha - 1.0);
+  };
+  const LineSearchResult result = ArmijoBacktracking(options, 1.0, -20.0, phi);
+  ASSERT_GT(result.step_size, 0.0);
+  EXPECT_EQ(result.step_size, trials.back());
+  EXPECT_LE(phi(result.step_size),
+            1.0 + options.armijo_c1 * result.step_size * -20.0);
+  // The quadratic fit through φ(0), φ'(0), φ(1) is φ itself: one backtrack
+  // lands on the minimiser, clamped to at least 0.1 of the previous step.
+  EXPECT_EQ(result.num_evaluations, 2);
+  EXPECT_NEAR(result.step_size, 0.1, 1e-15);
+}
+
+TEST(ArmijoBacktracking, NeverAcceptsATrialThatCannotBeEvaluated) {
+  std::vector<double> trials;
+  const LineSearchResult result = ArmijoBacktracking(
+      LineSearchOptions(), 0.0, -1.0, [&](double alpha) {
+        trials.push_back(alpha);
+        return alpha > 0.3 ? kInfinity : -alpha;
+      });
+  EXPECT_LE(result.step_size, 0.3);
+  EXPECT_GT(result.step_size, 0.0);
+  for (size_t i = 0; i + 1 < trials.size(); ++i) EXPECT_GT(trials[i], 0.3);
+}
+
+TEST(ArmijoBacktracking, FailsWhenNoTrialCanBeEvaluated) {
+  const LineSearchResult result = ArmijoBacktracking(
+      LineSearchOptions(), 0.0, -1.0, [](double) { return kInfinity; });
+  EXPECT_EQ(result.step_size, 0.0);
+  EXPECT_GT(result.num_evaluations, 10);
+}
+
+TEST(ArmijoBacktracking, AcceptsADecreaseBelowTheRoundingOfTheMerit) {
+  // Near a solution φ(0) = 1e3 and the predicted decrease (1e-16) is far
+  // below the rounding of φ; a value a few ulps higher is accepted.
+  const double phi0 = 1e3;
+  const double above = phi0 + 4.0 * std::numeric_limits<double>::epsilon() * phi0;
+  const LineSearchResult result = ArmijoBacktracking(
+      LineSearchOptions(), phi0, -1e-16, [&](double) { return above; });
+  EXPECT_EQ(result.step_size, 1.0);
+  // Beyond the slack the step is rejected.
+  const double far_above = phi0 * (1.0 + 1e-12);
+  const LineSearchResult rejected = ArmijoBacktracking(
+      LineSearchOptions(), phi0, -1e-16,
+      [&](double alpha) { return alpha == 1.0 ? far_above : phi0; });
+  EXPECT_LT(rejected.step_size, 1.0);
+}
+
+}  // namespace
+}  // namespace proxnlp::internal
