@@ -1,5 +1,6 @@
 #include "line_search.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -9,8 +10,10 @@ namespace proxnlp::internal {
 
 LineSearchResult ArmijoBacktracking(const LineSearchOptions& options,
                                     double phi0, double dphi0,
+                                    double reference_value,
                                     const std::function<double(double)>& phi) {
   LineSearchResult result;
+  const double reference = std::max(phi0, reference_value);
   const double rounding_slack =
       10.0 * std::numeric_limits<double>::epsilon() * std::abs(phi0);
   double alpha = 1.0;
@@ -21,7 +24,8 @@ LineSearchResult ArmijoBacktracking(const LineSearchOptions& options,
     const bool finite = std::isfinite(value);
     if (finite &&
         (dphi0 >= 0.0 || alpha <= options.min_step_size ||
-         value <= phi0 + options.armijo_c1 * alpha * dphi0 + rounding_slack)) {
+         value <= reference + options.armijo_c1 * alpha * dphi0 +
+                      rounding_slack)) {
       result.step_size = alpha;
       return result;
     }

@@ -22,16 +22,19 @@ struct LineSearchResult {
   int num_evaluations = 0;
 };
 
-// Finds α with φ(α) ≤ φ(0) + c1 α φ'(0) + slack, trying α = 1 first and
+// Finds α with φ(α) ≤ φ_ref + c1 α φ'(0) + slack, φ_ref = max(φ(0),
+// reference_value), trying α = 1 first and
 // backtracking by safeguarded quadratic (first) and cubic (later)
 // interpolation. `phi` returns +∞ (or any non-finite value) where the trial
 // point cannot be evaluated; such a trial is never accepted. The slack,
 // 10 ε |φ(0)|, accepts steps whose decrease is below the rounding error of φ
 // itself. A direction that is not a descent direction (φ'(0) ≥ 0) takes the
 // first finite trial. Below min_step_size the first finite trial is taken:
-// the merit is then flat to rounding along the direction.
+// the merit is then flat to rounding along the direction. A reference value
+// above φ(0) makes the test nonmonotone (pass -∞ for the classic test).
 LineSearchResult ArmijoBacktracking(const LineSearchOptions& options,
                                     double phi0, double dphi0,
+                                    double reference_value,
                                     const std::function<double(double)>& phi);
 
 }  // namespace proxnlp::internal

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <deque>
 #include <memory>
 
 #include "constraint_projector.h"
@@ -175,6 +176,9 @@ class PdalMinimizer {
   double last_progress_ = std::numeric_limits<double>::infinity();
   double linear_solver_time_ = 0.0;
   Eigen::MatrixXd bfgs_;
+  // Merits at the last iterations of the current subproblem (μ, λ_e fixed),
+  // for the nonmonotone line search.
+  std::deque<double> recent_merits_;
 };
 
 IterationSummary PdalMinimizer::RecordIteration(
@@ -294,6 +298,8 @@ bool PdalMinimizer::UpdateOuterLoop(const Vector& c, double violation,
       }
       return true;
     }
+    // The merit function changed with μ or λ_e.
+    recent_merits_.clear();
     UpdateShiftedConstraints();
   }
   return true;
@@ -368,8 +374,21 @@ bool PdalMinimizer::SearchAlongStep(const Vector& c, const Vector& dx,
   line_search_options.min_contraction = options_.line_search_min_contraction;
   line_search_options.max_contraction = options_.line_search_max_contraction;
   line_search_options.min_step_size = options_.min_step_size;
-  const LineSearchResult search = ArmijoBacktracking(
-      line_search_options, merit0, directional_derivative, merit_at);
+  // Nonmonotone test (Grippo, Lampariello and Lucidi): compare with the
+  // largest merit of the last few iterations of this subproblem, so that
+  // full Newton steps along curved constraints are not cut short.
+  double reference = -std::numeric_limits<double>::infinity();
+  for (double merit : recent_merits_) reference = std::max(reference, merit);
+  const LineSearchResult search =
+      ArmijoBacktracking(line_search_options, merit0, directional_derivative,
+                         reference, merit_at);
+  if (options_.line_search_nonmonotone_memory > 0) {
+    recent_merits_.push_back(merit0);
+    if (static_cast<int>(recent_merits_.size()) >
+        options_.line_search_nonmonotone_memory) {
+      recent_merits_.pop_front();
+    }
+  }
   summary_->num_line_search_evaluations += search.num_evaluations;
   step->line_search_evaluations = search.num_evaluations;
   if (search.step_size == 0.0) {

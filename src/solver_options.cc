@@ -170,6 +170,8 @@ bool Solver::Options::IsValid(std::string* error) const {
   check.AtLeastField("line_search_max_contraction", line_search_max_contraction,
                      "line_search_min_contraction",
                      line_search_min_contraction);
+  check.NonNegative("line_search_nonmonotone_memory",
+                    line_search_nonmonotone_memory);
   // A step is at most 1, so a minimum of 1 or more would never backtrack.
   check.InOpenInterval("min_step_size", min_step_size, 0.0, 1.0);
 

@@ -15,7 +15,7 @@ TEST(ArmijoBacktracking, TakesTheFullStepOnAWellScaledQuadratic) {
   // φ(α) = (α − 1)², minimum at the full step.
   int calls = 0;
   const LineSearchResult result = ArmijoBacktracking(
-      LineSearchOptions(), 1.0, -2.0, [&](double alpha) {
+      LineSearchOptions(), 1.0, -2.0, -kInfinity, [&](double alpha) {
         ++calls;
         return (alpha - 1.0) * (alpha - 1.0);
       });
@@ -32,7 +32,7 @@ TEST(ArmijoBacktracking, BacktracksToAStepThatSatisfiesArmijo) {
     trials.push_back(alpha);
     return (10.0 * alpha - 1.0) * (10.0 * alpha - 1.0);
   };
-  const LineSearchResult result = ArmijoBacktracking(options, 1.0, -20.0, phi);
+  const LineSearchResult result = ArmijoBacktracking(options, 1.0, -20.0, -kInfinity, phi);
   ASSERT_GT(result.step_size, 0.0);
   EXPECT_EQ(result.step_size, trials.back());
   EXPECT_LE(phi(result.step_size),
@@ -46,7 +46,7 @@ TEST(ArmijoBacktracking, BacktracksToAStepThatSatisfiesArmijo) {
 TEST(ArmijoBacktracking, NeverAcceptsATrialThatCannotBeEvaluated) {
   std::vector<double> trials;
   const LineSearchResult result = ArmijoBacktracking(
-      LineSearchOptions(), 0.0, -1.0, [&](double alpha) {
+      LineSearchOptions(), 0.0, -1.0, -kInfinity, [&](double alpha) {
         trials.push_back(alpha);
         return alpha > 0.3 ? kInfinity : -alpha;
       });
@@ -57,7 +57,7 @@ TEST(ArmijoBacktracking, NeverAcceptsATrialThatCannotBeEvaluated) {
 
 TEST(ArmijoBacktracking, FailsWhenNoTrialCanBeEvaluated) {
   const LineSearchResult result = ArmijoBacktracking(
-      LineSearchOptions(), 0.0, -1.0, [](double) { return kInfinity; });
+      LineSearchOptions(), 0.0, -1.0, -kInfinity, [](double) { return kInfinity; });
   EXPECT_EQ(result.step_size, 0.0);
   EXPECT_GT(result.num_evaluations, 10);
 }
@@ -68,14 +68,30 @@ TEST(ArmijoBacktracking, AcceptsADecreaseBelowTheRoundingOfTheMerit) {
   const double phi0 = 1e3;
   const double above = phi0 + 4.0 * std::numeric_limits<double>::epsilon() * phi0;
   const LineSearchResult result = ArmijoBacktracking(
-      LineSearchOptions(), phi0, -1e-16, [&](double) { return above; });
+      LineSearchOptions(), phi0, -1e-16, -kInfinity, [&](double) { return above; });
   EXPECT_EQ(result.step_size, 1.0);
   // Beyond the slack the step is rejected.
   const double far_above = phi0 * (1.0 + 1e-12);
   const LineSearchResult rejected = ArmijoBacktracking(
-      LineSearchOptions(), phi0, -1e-16,
+      LineSearchOptions(), phi0, -1e-16, -kInfinity,
       [&](double alpha) { return alpha == 1.0 ? far_above : phi0; });
   EXPECT_LT(rejected.step_size, 1.0);
+}
+
+TEST(ArmijoBacktracking, NonmonotoneReferenceLetsAFullStepIncreaseTheMerit) {
+  // The full step raises φ from 1 to 1.5: rejected by the monotone test,
+  // accepted against a reference of 2 (a merit of a recent iteration).
+  auto phi = [](double alpha) { return 1.0 + 0.5 * alpha; };
+  EXPECT_LT(ArmijoBacktracking(LineSearchOptions(), 1.0, -1.0, -kInfinity, phi)
+                .step_size,
+            1.0);
+  EXPECT_EQ(
+      ArmijoBacktracking(LineSearchOptions(), 1.0, -1.0, 2.0, phi).step_size,
+      1.0);
+  // A reference below φ(0) changes nothing.
+  EXPECT_LT(
+      ArmijoBacktracking(LineSearchOptions(), 1.0, -1.0, 0.5, phi).step_size,
+      1.0);
 }
 
 }  // namespace

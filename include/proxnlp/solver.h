@@ -85,6 +85,12 @@ struct Solver {
     // (safeguarded quadratic/cubic interpolation).
     double line_search_min_contraction = 0.1;
     double line_search_max_contraction = 0.5;
+    // Nonmonotone line search: the sufficient-decrease test compares with
+    // the largest merit of this many previous iterations of the current
+    // subproblem (μ and λ_e fixed) instead of the current merit, which lets
+    // full Newton steps through curved constraints (the Maratos effect).
+    // 0 gives the monotone Armijo test.
+    int line_search_nonmonotone_memory = 4;
     // Below this step length the line search gives up and takes the step
     // (the merit is then assumed flat to rounding).
     double min_step_size = 1e-12;
