@@ -185,7 +185,7 @@ TEST(SolverTest, Hs71ConvergesToKnownSolutionWithKktMultipliers) {
   EXPECT_EQ(summary.num_bound_constraints, 4);  // one per bounded coordinate
   EXPECT_EQ(summary.num_constraint_blocks, 2);
   // Regression guard on the iteration count.
-  EXPECT_LE(summary.num_iterations, 40);
+  EXPECT_LE(summary.num_iterations, 20);
 }
 
 // --- Equality-constrained QP -------------------------------------------------
