@@ -254,26 +254,32 @@ void SolveQpKkt(Eigen::Matrix<double, 5, 1>* x, Eigen::Vector2d* lambda) {
   *lambda = solution.tail<2>();
 }
 
-TEST(SolverTest, EqualityQpMatchesDirectKktSolve) {
+// Solves `problem` (the QP, with x its variable and `id` the constraint)
+// and compares x and the multipliers with the direct KKT solve.
+void ExpectSolvesToTheQpKktSolution(Problem* problem, const double* x,
+                                    ConstraintBlockId id) {
   Eigen::Matrix<double, 5, 1> x_star;
   Eigen::Vector2d lambda_star;
   SolveQpKkt(&x_star, &lambda_star);
+  Solver::Summary summary;
+  Solve(TightOptions(), problem, &summary);
+  ASSERT_EQ(summary.termination_type, TerminationType::CONVERGENCE)
+      << summary.FullReport();
+  for (int i = 0; i < 5; ++i) EXPECT_NEAR(x[i], x_star[i], 1e-8) << i;
+  const std::vector<double> lambda = problem->GetMultipliers(id);
+  ASSERT_EQ(lambda.size(), 2u);
+  EXPECT_NEAR(lambda[0], lambda_star[0], 1e-8);
+  EXPECT_NEAR(lambda[1], lambda_star[1], 1e-8);
+}
 
+TEST(SolverTest, EqualityQpMatchesDirectKktSolve) {
   double x[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
   Problem problem;
   problem.AddObjectiveTerm(
       new AutoDiffFunction<QpObjective, 1, 5>(new QpObjective), x);
   ConstraintBlockId id = problem.AddEqualityConstraintBlock(
       new AutoDiffFunction<QpConstraint, 2, 5>(new QpConstraint), x);
-  Solver::Summary summary;
-  Solve(TightOptions(), &problem, &summary);
-  ASSERT_EQ(summary.termination_type, TerminationType::CONVERGENCE)
-      << summary.FullReport();
-  for (int i = 0; i < 5; ++i) EXPECT_NEAR(x[i], x_star[i], 1e-8) << i;
-  const std::vector<double> lambda = problem.GetMultipliers(id);
-  ASSERT_EQ(lambda.size(), 2u);
-  EXPECT_NEAR(lambda[0], lambda_star[0], 1e-8);
-  EXPECT_NEAR(lambda[1], lambda_star[1], 1e-8);
+  ExpectSolvesToTheQpKktSolution(&problem, x, id);
 }
 
 // The same QP with F = ½‖Rx − d‖² as a Ceres residual block (Q = RᵀR,
@@ -295,10 +301,6 @@ struct LinearResidual {
 };
 
 TEST(SolverTest, EqualityQpAsResidualBlockMatchesDirectKktSolve) {
-  Eigen::Matrix<double, 5, 1> x_star;
-  Eigen::Vector2d lambda_star;
-  SolveQpKkt(&x_star, &lambda_star);
-
   double x[5] = {1.0, -1.0, 2.0, 0.0, 0.5};
   ceres::Problem ceres_problem;
   ceres_problem.AddResidualBlock(
@@ -307,15 +309,7 @@ TEST(SolverTest, EqualityQpAsResidualBlockMatchesDirectKktSolve) {
   Problem problem(&ceres_problem);
   ConstraintBlockId id = problem.AddEqualityConstraintBlock(
       new AutoDiffFunction<QpConstraint, 2, 5>(new QpConstraint), x);
-  Solver::Summary summary;
-  Solve(TightOptions(), &problem, &summary);
-  ASSERT_EQ(summary.termination_type, TerminationType::CONVERGENCE)
-      << summary.FullReport();
-  for (int i = 0; i < 5; ++i) EXPECT_NEAR(x[i], x_star[i], 1e-8) << i;
-  const std::vector<double> lambda = problem.GetMultipliers(id);
-  ASSERT_EQ(lambda.size(), 2u);
-  EXPECT_NEAR(lambda[0], lambda_star[0], 1e-8);
-  EXPECT_NEAR(lambda[1], lambda_star[1], 1e-8);
+  ExpectSolvesToTheQpKktSolution(&problem, x, id);
 }
 
 // --- Projection on the unit disc ---------------------------------------------
