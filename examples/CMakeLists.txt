@@ -17,3 +17,12 @@ if(TARGET pose_graph_sphere)
   add_test(NAME example_pose_graph_sphere
     COMMAND pose_graph_sphere --max_poses=300)
 endif()
+
+# The same example on the first 300 poses of the real sphere2500 dataset, when
+# the shared datasets sit beside the repository (as ../shared/data/g2o).
+set(PROXNLP_G2O_DIR ${PROJECT_SOURCE_DIR}/../shared/data/g2o)
+if(TARGET pose_graph_sphere AND EXISTS ${PROXNLP_G2O_DIR}/sphere2500.g2o)
+  add_test(NAME example_pose_graph_sphere_g2o
+    COMMAND pose_graph_sphere --g2o=${PROXNLP_G2O_DIR}/sphere2500.g2o
+            --max_poses=300)
+endif()
