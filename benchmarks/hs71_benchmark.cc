@@ -44,10 +44,11 @@ void BM_Hs71(benchmark::State& state) {
   proxnlp::Problem problem;
   problem.AddObjectiveTerm(
       new proxnlp::AutoDiffFunction<Objective, 1, 4>(new Objective), x);
-  const proxnlp::ConstraintBlockId product = problem.AddInequalityConstraintBlock(
-      new proxnlp::AutoDiffFunction<ProductAtLeast25, 1, 4>(
-          new ProductAtLeast25),
-      x);
+  const proxnlp::ConstraintBlockId product =
+      problem.AddInequalityConstraintBlock(
+          new proxnlp::AutoDiffFunction<ProductAtLeast25, 1, 4>(
+              new ProductAtLeast25),
+          x);
   const proxnlp::ConstraintBlockId sphere = problem.AddEqualityConstraintBlock(
       new proxnlp::AutoDiffFunction<SumOfSquaresIs40, 1, 4>(
           new SumOfSquaresIs40),

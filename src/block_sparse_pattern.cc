@@ -57,10 +57,10 @@ void BlockSparsePattern::Finalize(Eigen::SparseMatrix<double>* matrix) {
   for (int id = 0; id < static_cast<int>(blocks_.size()); ++id) {
     first_column_[id] = next;
     next += col_sizes_[blocks_[id].col_block];
-    skip_[id] = (lower_triangular_ &&
-                 blocks_[id].row_block == blocks_[id].col_block)
-                    ? 1
-                    : 0;
+    skip_[id] =
+        (lower_triangular_ && blocks_[id].row_block == blocks_[id].col_block)
+            ? 1
+            : 0;
   }
 
   std::vector<int> outer(num_cols + 1, 0);
@@ -78,8 +78,7 @@ void BlockSparsePattern::Finalize(Eigen::SparseMatrix<double>* matrix) {
         const int first_row = skip_[id] ? c : 0;
         // The block's first stored entry in this column: local row 0, or
         // local row c for a diagonal block (ValueIndex subtracts c then).
-        column_starts_[first_column_[id] + c] =
-            static_cast<int>(inner.size());
+        column_starts_[first_column_[id] + c] = static_cast<int>(inner.size());
         for (int r = first_row; r < row_sizes_[rb]; ++r) {
           inner.push_back(row_offsets_[rb] + r);
         }

@@ -37,7 +37,8 @@ class BlockSparsePattern {
   // coordinates. For a diagonal block of a lower-triangular pattern, row
   // must be >= col.
   int ValueIndex(int block_id, int row, int col) const {
-    return column_starts_[first_column_[block_id] + col] + row - skip_[block_id] * col;
+    return column_starts_[first_column_[block_id] + col] + row -
+           skip_[block_id] * col;
   }
 
   // Adds the dense row-major block `values` (rows × cols of the block) into

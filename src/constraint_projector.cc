@@ -21,8 +21,7 @@ void ConstraintProjector::ProjectOnNormalCone(const Eigen::VectorXd& z,
                                               Eigen::VectorXd* normal) const {
   normal->resize(program_.num_constraints);
   for (const FunctionBlock& block : program_.constraint_blocks) {
-    block.set->ProjectOnNormalCone(z.data() + block.row_offset,
-                                   block.num_rows,
+    block.set->ProjectOnNormalCone(z.data() + block.row_offset, block.num_rows,
                                    normal->data() + block.row_offset);
   }
 }

@@ -22,8 +22,7 @@ class ConstraintProjector {
   void ProjectOnNormalCone(const Eigen::VectorXd& z,
                            Eigen::VectorXd* normal) const;
   // active[i]: Π_N is locally the identity at z_i.
-  void ComputeActiveSet(const Eigen::VectorXd& z,
-                        std::vector<bool>* active);
+  void ComputeActiveSet(const Eigen::VectorXd& z, std::vector<bool>* active);
   // ‖c − Π_C(c)‖∞, the constraint violation.
   double Violation(const Eigen::VectorXd& c) const;
 

@@ -44,9 +44,9 @@ struct Evaluator::Workspace {
   std::vector<double> uncorrected_values;
   std::vector<double> ambient_jacobian;
   std::vector<double*> jacobian_pointers;  // null for constant parameters
-  std::vector<int> ambient_offsets;        // per parameter, into ambient_jacobian
+  std::vector<int> ambient_offsets;  // per parameter, into ambient_jacobian
   std::vector<double> tangent_jacobian;
-  std::vector<int> tangent_offsets;  // per parameter; -1 for constants
+  std::vector<int> tangent_offsets;          // per parameter; -1 for constants
   std::vector<int> ambient_hessian_offsets;  // per parameter
   int ambient_total = 0;
   std::vector<double> ambient_hessian;
@@ -94,7 +94,8 @@ Evaluator::Evaluator(const Program& program, const EvaluatorOptions& options)
           }(),
           /*lower_triangular=*/false) {
   for (const FunctionBlock& b : program.residual_blocks) blocks_.push_back(&b);
-  for (const FunctionBlock& b : program.constraint_blocks) blocks_.push_back(&b);
+  for (const FunctionBlock& b : program.constraint_blocks)
+    blocks_.push_back(&b);
   for (const FunctionBlock& b : program.objective_terms) blocks_.push_back(&b);
   workspaces_.resize(blocks_.size());
   plus_jacobians_.resize(program.variables.size());
@@ -134,15 +135,16 @@ Evaluator::Evaluator(const Program& program, const EvaluatorOptions& options)
       w.ambient_offsets[p] = ambient;
       ambient += block.num_rows * parameter.size;
       w.tangent_offsets[p] = tangent;
-      tangent += block.num_rows *
-                 program.variables[parameter.variable].tangent_size;
+      tangent +=
+          block.num_rows * program.variables[parameter.variable].tangent_size;
     }
     w.ambient_total = ambient_total;
     w.ambient_jacobian.resize(ambient);
     w.tangent_jacobian.resize(tangent);
     for (int p = 0; p < num_parameters; ++p) {
       if (block.parameters[p].variable >= 0) {
-        w.jacobian_pointers[p] = w.ambient_jacobian.data() + w.ambient_offsets[p];
+        w.jacobian_pointers[p] =
+            w.ambient_jacobian.data() + w.ambient_offsets[p];
       }
     }
     if (block.kind == FunctionKind::kResidual) {
@@ -187,9 +189,9 @@ Evaluator::Evaluator(const Program& program, const EvaluatorOptions& options)
   for (size_t i = 0; i < blocks_.size(); ++i) {
     Workspace& w = workspaces_[i];
     for (Workspace::Pair& pair : w.pairs) {
-      pair.block_id = hessian_pattern_.BlockId(
-          blocks_[i]->parameters[pair.p].variable,
-          blocks_[i]->parameters[pair.q].variable);
+      pair.block_id =
+          hessian_pattern_.BlockId(blocks_[i]->parameters[pair.p].variable,
+                                   blocks_[i]->parameters[pair.q].variable);
     }
     if (!w.jacobian_block_ids.empty()) {
       const int row_block =
@@ -229,7 +231,8 @@ bool Evaluator::EvaluateBlock(int index, const double* x, bool derivatives,
   }
 
   if (block.kind == FunctionKind::kBound) {
-    const VariableBlock& variable = program_.variables[block.parameters[0].variable];
+    const VariableBlock& variable =
+        program_.variables[block.parameters[0].variable];
     const double* values = w.parameter_pointers[0];
     for (int r = 0; r < rows; ++r) {
       w.values[r] = values[block.bounded_coordinates[r]];
@@ -246,9 +249,9 @@ bool Evaluator::EvaluateBlock(int index, const double* x, bool derivatives,
     return true;
   }
 
-  if (!block.function->Evaluate(w.parameter_pointers.data(), w.values.data(),
-                                derivatives ? w.jacobian_pointers.data()
-                                            : nullptr)) {
+  if (!block.function->Evaluate(
+          w.parameter_pointers.data(), w.values.data(),
+          derivatives ? w.jacobian_pointers.data() : nullptr)) {
     return false;
   }
   if (!AllFinite(w.values.data(), rows)) return false;
@@ -261,16 +264,16 @@ bool Evaluator::EvaluateBlock(int index, const double* x, bool derivatives,
       const int v = block.parameters[p].variable;
       if (v < 0) continue;
       const VariableBlock& variable = program_.variables[v];
-      ConstMatrixRef ambient(w.jacobian_pointers[p], rows, variable.ambient_size);
+      ConstMatrixRef ambient(w.jacobian_pointers[p], rows,
+                             variable.ambient_size);
       MatrixRef tangent(w.tangent_jacobian.data() + w.tangent_offsets[p], rows,
                         variable.tangent_size);
       if (variable.manifold == nullptr) {
         tangent = ambient;
       } else {
-        tangent.noalias() =
-            ambient * ConstMatrixRef(plus_jacobians_[v].data(),
-                                     variable.ambient_size,
-                                     variable.tangent_size);
+        tangent.noalias() = ambient * ConstMatrixRef(plus_jacobians_[v].data(),
+                                                     variable.ambient_size,
+                                                     variable.tangent_size);
       }
     }
   }
@@ -333,8 +336,10 @@ bool Evaluator::EvaluateBlock(int index, const double* x, bool derivatives,
   if (!derivatives || w.pairs.empty()) return true;
   std::fill(w.pair_values.begin(), w.pair_values.end(), 0.0);
   for (const Workspace::Pair& pair : w.pairs) {
-    const int tp = program_.variables[block.parameters[pair.p].variable].tangent_size;
-    const int tq = program_.variables[block.parameters[pair.q].variable].tangent_size;
+    const int tp =
+        program_.variables[block.parameters[pair.p].variable].tangent_size;
+    const int tq =
+        program_.variables[block.parameters[pair.q].variable].tangent_size;
     MatrixRef out(w.pair_values.data() + pair.offset, tp, tq);
     if (block.kind == FunctionKind::kResidual) {
       ConstMatrixRef jp(w.tangent_jacobian.data() + w.tangent_offsets[pair.p],
@@ -360,8 +365,10 @@ bool Evaluator::EvaluateBlock(int index, const double* x, bool derivatives,
     ConstMatrixRef hessian(w.ambient_hessian.data(), w.ambient_total,
                            w.ambient_total);
     for (const Workspace::Pair& pair : w.pairs) {
-      const VariableBlock& vp = program_.variables[block.parameters[pair.p].variable];
-      const VariableBlock& vq = program_.variables[block.parameters[pair.q].variable];
+      const VariableBlock& vp =
+          program_.variables[block.parameters[pair.p].variable];
+      const VariableBlock& vq =
+          program_.variables[block.parameters[pair.q].variable];
       MatrixRef out(w.pair_values.data() + pair.offset, vp.tangent_size,
                     vq.tangent_size);
       const auto h = hessian.block(w.ambient_hessian_offsets[pair.p],
@@ -372,10 +379,12 @@ bool Evaluator::EvaluateBlock(int index, const double* x, bool derivatives,
       if (vp.manifold == nullptr && vq.manifold == nullptr) {
         out += h;
       } else {
-        const ConstMatrixRef pp(plus_jacobians_[block.parameters[pair.p].variable].data(),
-                                vp.ambient_size, vp.tangent_size);
-        const ConstMatrixRef pq(plus_jacobians_[block.parameters[pair.q].variable].data(),
-                                vq.ambient_size, vq.tangent_size);
+        const ConstMatrixRef pp(
+            plus_jacobians_[block.parameters[pair.p].variable].data(),
+            vp.ambient_size, vp.tangent_size);
+        const ConstMatrixRef pq(
+            plus_jacobians_[block.parameters[pair.q].variable].data(),
+            vq.ambient_size, vq.tangent_size);
         out.noalias() += pp.transpose() * h * pq;
       }
     }
@@ -387,18 +396,18 @@ bool Evaluator::EvaluateBlocks(const double* x, bool derivatives,
                                const Vector* multipliers, std::string* error) {
   const double start = Seconds();
   if (derivatives) {
-    ParallelFor(options_.num_threads,
-                static_cast<int>(program_.variables.size()), [&](int v) {
-                  const VariableBlock& variable = program_.variables[v];
-                  double* plus = plus_jacobians_[v].data();
-                  if (variable.manifold == nullptr) {
-                    MatrixRef(plus, variable.ambient_size, variable.tangent_size)
-                        .setIdentity();
-                  } else {
-                    variable.manifold->PlusJacobian(x + variable.ambient_offset,
-                                                    plus);
-                  }
-                });
+    ParallelFor(
+        options_.num_threads, static_cast<int>(program_.variables.size()),
+        [&](int v) {
+          const VariableBlock& variable = program_.variables[v];
+          double* plus = plus_jacobians_[v].data();
+          if (variable.manifold == nullptr) {
+            MatrixRef(plus, variable.ambient_size, variable.tangent_size)
+                .setIdentity();
+          } else {
+            variable.manifold->PlusJacobian(x + variable.ambient_offset, plus);
+          }
+        });
   }
   std::vector<char> ok(blocks_.size(), 1);
   ParallelFor(options_.num_threads, static_cast<int>(blocks_.size()),
@@ -455,10 +464,9 @@ void Evaluator::Assemble(bool derivatives) {
         // Residuals: ∇(½‖r̃‖²) = J̃ᵀr̃; objective terms: the Jacobian row.
         const Eigen::Map<const Eigen::VectorXd> values(w.values.data(),
                                                        block.num_rows);
-        const Eigen::VectorXd weights =
-            block.kind == FunctionKind::kResidual
-                ? Eigen::VectorXd(values)
-                : Eigen::VectorXd::Ones(1);
+        const Eigen::VectorXd weights = block.kind == FunctionKind::kResidual
+                                            ? Eigen::VectorXd(values)
+                                            : Eigen::VectorXd::Ones(1);
         gradient_.segment(variable.tangent_offset, variable.tangent_size)
             .noalias() += jacobian.transpose() * weights;
       }

@@ -22,10 +22,9 @@ LineSearchResult ArmijoBacktracking(const LineSearchOptions& options,
     ++result.num_evaluations;
     const double value = phi(alpha);
     const bool finite = std::isfinite(value);
-    if (finite &&
-        (dphi0 >= 0.0 || alpha <= options.min_step_size ||
-         value <= reference + options.armijo_c1 * alpha * dphi0 +
-                      rounding_slack)) {
+    if (finite && (dphi0 >= 0.0 || alpha <= options.min_step_size ||
+                   value <= reference + options.armijo_c1 * alpha * dphi0 +
+                                rounding_slack)) {
       result.step_size = alpha;
       return result;
     }
@@ -42,6 +41,14 @@ LineSearchResult ArmijoBacktracking(const LineSearchOptions& options,
     } else {
       // A failed trial carries no model information.
       previous_alpha = -1.0;
+    }
+    // A minimiser below the lower safeguard means the polynomial model is
+    // poor, typically because a constraint becomes active inside the step
+    // and the merit has a kink there; plain halving then stays closer to
+    // the kink than the clamp would (the README example: 18 → 9
+    // iterations).
+    if (finite && interpolated < options.min_contraction * alpha) {
+      interpolated = options.max_contraction * alpha;
     }
     alpha = SafeguardedStep(interpolated, alpha, options.min_contraction,
                             options.max_contraction);

@@ -4,8 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <deque>
+#include <limits>
 #include <memory>
 
 #include "constraint_projector.h"
@@ -37,8 +37,8 @@ struct KktResiduals {
 class PdalMinimizer {
  public:
   PdalMinimizer(const Solver::Options& options, LinearSolverType solver_type,
-                const Program& program, Evaluator* evaluator,
-                double start_time, Solver::Summary* summary)
+                const Program& program, Evaluator* evaluator, double start_time,
+                Solver::Summary* summary)
       : options_(options),
         solver_type_(solver_type),
         program_(program),
@@ -142,8 +142,8 @@ class PdalMinimizer {
 
   // Armijo backtracking on the merit along (dx, dλ); on success x_trial_
   // and lambda_trial_ hold the accepted point.
-  bool SearchAlongStep(const Vector& c, const Vector& dx,
-                       const Vector& dlambda, StepInfo* step);
+  bool SearchAlongStep(const Vector& c, const Vector& dx, const Vector& dlambda,
+                       StepInfo* step);
 
   // BFGS: writes the dense model into the Hessian's (full lower) pattern.
   void WriteQuasiNewtonHessian();
@@ -379,9 +379,8 @@ bool PdalMinimizer::SearchAlongStep(const Vector& c, const Vector& dx,
   // full Newton steps along curved constraints are not cut short.
   double reference = -std::numeric_limits<double>::infinity();
   for (double merit : recent_merits_) reference = std::max(reference, merit);
-  const LineSearchResult search =
-      ArmijoBacktracking(line_search_options, merit0, directional_derivative,
-                         reference, merit_at);
+  const LineSearchResult search = ArmijoBacktracking(
+      line_search_options, merit0, directional_derivative, reference, merit_at);
   if (options_.line_search_nonmonotone_memory > 0) {
     recent_merits_.push_back(merit0);
     if (static_cast<int>(recent_merits_.size()) >

@@ -16,8 +16,7 @@ template <typename Fn>
 void ParallelFor(int num_threads, int n, const Fn& fn) {
   // Threads cost tens of microseconds to start: not worth it for tiny loops.
   constexpr int kMinWorkPerThread = 16;
-  const int threads =
-      std::max(1, std::min(num_threads, n / kMinWorkPerThread));
+  const int threads = std::max(1, std::min(num_threads, n / kMinWorkPerThread));
   if (threads <= 1) {
     for (int i = 0; i < n; ++i) fn(i);
     return;

@@ -122,8 +122,9 @@ ConstraintBlock* ProblemImpl::AddConstraintBlock(
   TakeFunction(function);
   TakeSet(set, owns_set);
   const std::string prefix = "AddConstraintBlock: constraint block #" +
-                       std::to_string(++num_constraint_block_calls_) +
-                       (set != nullptr ? " (" + set->Name() + ")" : "") + ": ";
+                             std::to_string(++num_constraint_block_calls_) +
+                             (set != nullptr ? " (" + set->Name() + ")" : "") +
+                             ": ";
   if (function == nullptr) {
     RecordError(prefix + "the function is null");
     return nullptr;
@@ -159,8 +160,7 @@ ObjectiveTerm* ProblemImpl::AddObjectiveTerm(
     ceres::CostFunction* function, const std::vector<double*>& blocks) {
   TakeFunction(function);
   const std::string prefix = "AddObjectiveTerm: objective term #" +
-                             std::to_string(++num_objective_term_calls_) +
-                             ": ";
+                             std::to_string(++num_objective_term_calls_) + ": ";
   if (function == nullptr) {
     RecordError(prefix + "the function is null");
     return nullptr;

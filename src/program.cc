@@ -98,8 +98,7 @@ class ProgramBuilder {
  private:
   std::vector<FunctionBlock*> AllBlocks() {
     std::vector<FunctionBlock*> all;
-    for (auto* list : {&program_->residual_blocks,
-                       &program_->constraint_blocks,
+    for (auto* list : {&program_->residual_blocks, &program_->constraint_blocks,
                        &program_->objective_terms}) {
       for (FunctionBlock& block : *list) all.push_back(&block);
     }

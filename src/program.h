@@ -37,9 +37,9 @@ struct VariableBlock {
 // A parameter of a function block: a variable, or a constant read from the
 // user's memory.
 struct FunctionParameter {
-  int variable = -1;                     // index into variables, or -1
+  int variable = -1;                        // index into variables, or -1
   const double* constant_values = nullptr;  // when variable == -1
-  int size = 0;                          // ambient size
+  int size = 0;                             // ambient size
 };
 
 enum class FunctionKind { kResidual, kConstraint, kBound, kObjectiveTerm };

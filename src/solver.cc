@@ -63,11 +63,11 @@ void Solve(const Solver::Options& options, Problem* problem,
   const bool quasi_newton =
       options.hessian_approximation == HessianApproximation::BFGS;
   if (solver_type == LinearSolverType::AUTO) {
-    solver_type = (quasi_newton || program.num_tangent +
-                                           program.num_constraints <=
-                                       options.max_dense_kkt_size)
-                      ? LinearSolverType::DENSE_LDLT
-                      : LinearSolverType::SPARSE_LDLT;
+    solver_type =
+        (quasi_newton || program.num_tangent + program.num_constraints <=
+                             options.max_dense_kkt_size)
+            ? LinearSolverType::DENSE_LDLT
+            : LinearSolverType::SPARSE_LDLT;
   }
   summary->linear_solver_type_used = solver_type;
   summary->num_threads_used = options.num_threads;

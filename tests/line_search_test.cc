@@ -32,7 +32,8 @@ TEST(ArmijoBacktracking, BacktracksToAStepThatSatisfiesArmijo) {
     trials.push_back(alpha);
     return (10.0 * alpha - 1.0) * (10.0 * alpha - 1.0);
   };
-  const LineSearchResult result = ArmijoBacktracking(options, 1.0, -20.0, -kInfinity, phi);
+  const LineSearchResult result =
+      ArmijoBacktracking(options, 1.0, -20.0, -kInfinity, phi);
   ASSERT_GT(result.step_size, 0.0);
   EXPECT_EQ(result.step_size, trials.back());
   EXPECT_LE(phi(result.step_size),
@@ -56,8 +57,9 @@ TEST(ArmijoBacktracking, NeverAcceptsATrialThatCannotBeEvaluated) {
 }
 
 TEST(ArmijoBacktracking, FailsWhenNoTrialCanBeEvaluated) {
-  const LineSearchResult result = ArmijoBacktracking(
-      LineSearchOptions(), 0.0, -1.0, -kInfinity, [](double) { return kInfinity; });
+  const LineSearchResult result =
+      ArmijoBacktracking(LineSearchOptions(), 0.0, -1.0, -kInfinity,
+                         [](double) { return kInfinity; });
   EXPECT_EQ(result.step_size, 0.0);
   EXPECT_GT(result.num_evaluations, 10);
 }
@@ -66,9 +68,11 @@ TEST(ArmijoBacktracking, AcceptsADecreaseBelowTheRoundingOfTheMerit) {
   // Near a solution φ(0) = 1e3 and the predicted decrease (1e-16) is far
   // below the rounding of φ; a value a few ulps higher is accepted.
   const double phi0 = 1e3;
-  const double above = phi0 + 4.0 * std::numeric_limits<double>::epsilon() * phi0;
-  const LineSearchResult result = ArmijoBacktracking(
-      LineSearchOptions(), phi0, -1e-16, -kInfinity, [&](double) { return above; });
+  const double above =
+      phi0 + 4.0 * std::numeric_limits<double>::epsilon() * phi0;
+  const LineSearchResult result =
+      ArmijoBacktracking(LineSearchOptions(), phi0, -1e-16, -kInfinity,
+                         [&](double) { return above; });
   EXPECT_EQ(result.step_size, 1.0);
   // Beyond the slack the step is rejected.
   const double far_above = phi0 * (1.0 + 1e-12);
@@ -76,6 +80,17 @@ TEST(ArmijoBacktracking, AcceptsADecreaseBelowTheRoundingOfTheMerit) {
       LineSearchOptions(), phi0, -1e-16, -kInfinity,
       [&](double alpha) { return alpha == 1.0 ? far_above : phi0; });
   EXPECT_LT(rejected.step_size, 1.0);
+}
+
+TEST(ArmijoBacktracking, HalvesWhenTheModelPointsBelowTheSafeguard) {
+  // φ decreases until a kink at α = 0.7, then jumps (a constraint that
+  // becomes active inside the step). The quadratic fit through φ(1) puts the
+  // minimiser near 0: the step is halved rather than clamped to 0.1.
+  auto phi = [](double alpha) { return alpha <= 0.7 ? -alpha : 1e3; };
+  const LineSearchResult result =
+      ArmijoBacktracking(LineSearchOptions(), 0.0, -1.0, -kInfinity, phi);
+  EXPECT_EQ(result.step_size, 0.5);
+  EXPECT_EQ(result.num_evaluations, 2);
 }
 
 TEST(ArmijoBacktracking, NonmonotoneReferenceLetsAFullStepIncreaseTheMerit) {

@@ -86,8 +86,7 @@ class Problem {
   ConstraintBlockId AddConstraintBlock(ceres::CostFunction* function,
                                        ConstraintSet* set, double* x0,
                                        Ts*... xs) {
-    return AddConstraintBlock(function, set,
-                              std::vector<double*>{x0, xs...});
+    return AddConstraintBlock(function, set, std::vector<double*>{x0, xs...});
   }
 
   // c(x) = 0.
