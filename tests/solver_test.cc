@@ -859,18 +859,19 @@ void ExpectSameIterates(const std::vector<IterationSummary>& dense,
   }
 }
 
-TEST(SolverTest, DenseAndSparseLinearSolversGiveTheSameIteratesOnHs71) {
-  Hs71 dense(kHs71Start), sparse(kHs71Start);
+// Solves two copies of a problem, one per linear solver, and checks that
+// both converge through the same iterates.
+void ExpectDenseAndSparseAgree(Problem* dense, Problem* sparse) {
   Recorder dense_rows, sparse_rows;
   Solver::Options options = TightOptions();
   options.linear_solver_type = LinearSolverType::DENSE_LDLT;
   options.callbacks = {&dense_rows};
   Solver::Summary dense_summary;
-  Solve(options, &dense.problem, &dense_summary);
+  Solve(options, dense, &dense_summary);
   options.linear_solver_type = LinearSolverType::SPARSE_LDLT;
   options.callbacks = {&sparse_rows};
   Solver::Summary sparse_summary;
-  Solve(options, &sparse.problem, &sparse_summary);
+  Solve(options, sparse, &sparse_summary);
 
   ASSERT_EQ(dense_summary.termination_type, TerminationType::CONVERGENCE);
   ASSERT_EQ(sparse_summary.termination_type, TerminationType::CONVERGENCE);
@@ -881,26 +882,17 @@ TEST(SolverTest, DenseAndSparseLinearSolversGiveTheSameIteratesOnHs71) {
   EXPECT_EQ(dense_summary.num_iterations, sparse_summary.num_iterations);
   EXPECT_GT(dense_rows.rows.size(), 5u);
   ExpectSameIterates(dense_rows.rows, sparse_rows.rows);
+}
+
+TEST(SolverTest, DenseAndSparseLinearSolversGiveTheSameIteratesOnHs71) {
+  Hs71 dense(kHs71Start), sparse(kHs71Start);
+  ExpectDenseAndSparseAgree(&dense.problem, &sparse.problem);
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(dense.x[i], sparse.x[i], 1e-10);
 }
 
 TEST(SolverTest, DenseAndSparseLinearSolversGiveTheSameIteratesOnPoses) {
   PoseChain dense, sparse;
-  Recorder dense_rows, sparse_rows;
-  Solver::Options options = TightOptions();
-  options.linear_solver_type = LinearSolverType::DENSE_LDLT;
-  options.callbacks = {&dense_rows};
-  Solver::Summary dense_summary;
-  Solve(options, &dense.problem, &dense_summary);
-  options.linear_solver_type = LinearSolverType::SPARSE_LDLT;
-  options.callbacks = {&sparse_rows};
-  Solver::Summary sparse_summary;
-  Solve(options, &sparse.problem, &sparse_summary);
-
-  ASSERT_EQ(dense_summary.termination_type, TerminationType::CONVERGENCE);
-  ASSERT_EQ(sparse_summary.termination_type, TerminationType::CONVERGENCE);
-  EXPECT_EQ(dense_summary.num_iterations, sparse_summary.num_iterations);
-  ExpectSameIterates(dense_rows.rows, sparse_rows.rows);
+  ExpectDenseAndSparseAgree(&dense.problem, &sparse.problem);
   for (int i = 0; i < PoseChain::kNumPoses; ++i) {
     for (int j = 0; j < 3; ++j)
       EXPECT_NEAR(dense.p[i][j], sparse.p[i][j], 1e-10);
