@@ -20,6 +20,25 @@ bool AllFinite(const double* values, int n) {
   return true;
 }
 
+// Block sizes of the Hessian's rows and columns and of the Jacobian's
+// columns: one block per variable.
+std::vector<int> TangentSizes(const Program& program) {
+  std::vector<int> sizes;
+  for (const VariableBlock& v : program.variables) {
+    sizes.push_back(v.tangent_size);
+  }
+  return sizes;
+}
+
+// Block sizes of the Jacobian's rows: one block per constraint block.
+std::vector<int> ConstraintRowSizes(const Program& program) {
+  std::vector<int> sizes;
+  for (const FunctionBlock& b : program.constraint_blocks) {
+    sizes.push_back(b.num_rows);
+  }
+  return sizes;
+}
+
 double Seconds() {
   return std::chrono::duration<double>(
              std::chrono::steady_clock::now().time_since_epoch())
@@ -61,38 +80,10 @@ struct Evaluator::Workspace {
 Evaluator::Evaluator(const Program& program, const EvaluatorOptions& options)
     : program_(program),
       options_(options),
-      hessian_pattern_(
-          [&] {
-            std::vector<int> sizes;
-            for (const VariableBlock& v : program.variables) {
-              sizes.push_back(v.tangent_size);
-            }
-            return sizes;
-          }(),
-          [&] {
-            std::vector<int> sizes;
-            for (const VariableBlock& v : program.variables) {
-              sizes.push_back(v.tangent_size);
-            }
-            return sizes;
-          }(),
-          /*lower_triangular=*/true),
-      jacobian_pattern_(
-          [&] {
-            std::vector<int> sizes;
-            for (const FunctionBlock& b : program.constraint_blocks) {
-              sizes.push_back(b.num_rows);
-            }
-            return sizes;
-          }(),
-          [&] {
-            std::vector<int> sizes;
-            for (const VariableBlock& v : program.variables) {
-              sizes.push_back(v.tangent_size);
-            }
-            return sizes;
-          }(),
-          /*lower_triangular=*/false) {
+      hessian_pattern_(TangentSizes(program), TangentSizes(program),
+                       /*lower_triangular=*/true),
+      jacobian_pattern_(ConstraintRowSizes(program), TangentSizes(program),
+                        /*lower_triangular=*/false) {
   for (const FunctionBlock& b : program.residual_blocks) blocks_.push_back(&b);
   for (const FunctionBlock& b : program.constraint_blocks)
     blocks_.push_back(&b);
@@ -462,13 +453,16 @@ void Evaluator::Assemble(bool derivatives) {
                                         jacobian.data(), jacobian_.valuePtr());
       } else {
         // Residuals: ∇(½‖r̃‖²) = J̃ᵀr̃; objective terms: the Jacobian row.
-        const Eigen::Map<const Eigen::VectorXd> values(w.values.data(),
-                                                       block.num_rows);
-        const Eigen::VectorXd weights = block.kind == FunctionKind::kResidual
-                                            ? Eigen::VectorXd(values)
-                                            : Eigen::VectorXd::Ones(1);
-        gradient_.segment(variable.tangent_offset, variable.tangent_size)
-            .noalias() += jacobian.transpose() * weights;
+        auto gradient =
+            gradient_.segment(variable.tangent_offset, variable.tangent_size);
+        if (block.kind == FunctionKind::kResidual) {
+          gradient.noalias() +=
+              jacobian.transpose() *
+              Eigen::Map<const Eigen::VectorXd>(w.values.data(),
+                                                block.num_rows);
+        } else {
+          gradient += jacobian.row(0).transpose();
+        }
       }
     }
     for (const Workspace::Pair& pair : w.pairs) {
