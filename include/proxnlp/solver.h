@@ -41,12 +41,15 @@ struct Solver {
     // Threads used to evaluate residual, constraint and objective-term
     // blocks. Results do not depend on it.
     int num_threads = 1;
-    // Smallest regularisation δ tried when the Hessian is not positive
-    // definite on the tangent space (0 is always tried first).
+    // Smallest nonzero regularisation δ, added to the Hessian when the KKT
+    // matrix shows it is not positive definite on the constraints' null
+    // space. Each iteration first tries a third of the previous δ (0 when
+    // that is below this value), so δ returns to 0 once curvature allows.
     double min_regularization = 1e-8;
     // Largest δ; beyond it the step is a numerical breakdown (FAILURE).
     double max_regularization = 1e10;
-    // Factor by which δ grows while the KKT inertia is wrong.
+    // Factor by which δ grows while the KKT inertia is wrong (the first
+    // increase from δ = 0 of a solve is ×100).
     double regularization_increase_factor = 10.0;
     // Iterative-refinement steps against the unregularised system.
     int max_num_refinement_steps = 5;
