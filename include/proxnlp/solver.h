@@ -49,7 +49,7 @@ struct Solver {
     // Largest δ; beyond it the step is a numerical breakdown (FAILURE).
     double max_regularization = 1e10;
     // Factor by which δ grows while the KKT inertia is wrong (the first
-    // increase from δ = 0 of a solve is ×100).
+    // increase is ×100 when the previous iteration needed no δ).
     double regularization_increase_factor = 10.0;
     // Iterative-refinement steps against the unregularised system.
     int max_num_refinement_steps = 5;
