@@ -51,7 +51,8 @@ struct Solver {
     // Factor by which δ grows while the KKT inertia is wrong (the first
     // increase is ×100 when the previous iteration needed no δ).
     double regularization_increase_factor = 10.0;
-    // Iterative-refinement steps against the unregularised system.
+    // Iterative-refinement steps on each Newton system (against the matrix
+    // actually factored, K(δ); see docs/algorithm.md).
     int max_num_refinement_steps = 5;
 
     // --- Augmented Lagrangian (BCL outer loop) ------------------------------
