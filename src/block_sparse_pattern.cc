@@ -26,12 +26,12 @@ BlockSparsePattern::BlockSparsePattern(std::vector<int> row_block_sizes,
   col_offsets_ = Offsets(col_sizes_);
 }
 
-void BlockSparsePattern::AddBlock(int row_block, int col_block) {
+int BlockSparsePattern::AddBlock(int row_block, int col_block) {
   DCHECK(!lower_triangular_ || row_block >= col_block);
-  const int64_t key = Key(row_block, col_block);
-  if (id_of_.count(key)) return;
-  id_of_[key] = static_cast<int>(blocks_.size());
-  blocks_.push_back({row_block, col_block});
+  const auto [entry, inserted] = id_of_.emplace(
+      Key(row_block, col_block), static_cast<int>(blocks_.size()));
+  if (inserted) blocks_.push_back({row_block, col_block});
+  return entry->second;
 }
 
 int BlockSparsePattern::BlockId(int row_block, int col_block) const {

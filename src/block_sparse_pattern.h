@@ -22,15 +22,15 @@ class BlockSparsePattern {
   BlockSparsePattern(std::vector<int> row_block_sizes,
                      std::vector<int> col_block_sizes, bool lower_triangular);
 
-  // Declares block (row_block, col_block) nonzero. With lower_triangular,
+  // Declares block (row_block, col_block) nonzero and returns its id (the
+  // same id when the block was already added). With lower_triangular,
   // row_block >= col_block is required.
-  void AddBlock(int row_block, int col_block);
+  int AddBlock(int row_block, int col_block);
 
   // Builds the pattern (values zero) once all blocks are added.
   void Finalize(Eigen::SparseMatrix<double>* matrix);
 
-  // Id of an added block, valid after Finalize; -1 if the block was not
-  // added.
+  // Id of an added block; -1 if the block was not added.
   int BlockId(int row_block, int col_block) const;
 
   // Index into the value array of the block's entry (row, col), local

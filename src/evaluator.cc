@@ -155,8 +155,7 @@ Evaluator::Evaluator(const Program& program, const EvaluatorOptions& options)
         for (int q = 0; q < num_parameters; ++q) {
           const int vq = block.parameters[q].variable;
           if (vq < 0 || vq > vp) continue;
-          hessian_pattern_.AddBlock(vp, vq);
-          w.pairs.push_back({-1, p, q, offset});
+          w.pairs.push_back({hessian_pattern_.AddBlock(vp, vq), p, q, offset});
           offset += program.variables[vp].tangent_size *
                     program.variables[vq].tangent_size;
         }
@@ -170,31 +169,14 @@ Evaluator::Evaluator(const Program& program, const EvaluatorOptions& options)
       w.jacobian_block_ids.assign(num_parameters, -1);
       for (int p = 0; p < num_parameters; ++p) {
         if (block.parameters[p].variable >= 0) {
-          jacobian_pattern_.AddBlock(row_block, block.parameters[p].variable);
+          w.jacobian_block_ids[p] = jacobian_pattern_.AddBlock(
+              row_block, block.parameters[p].variable);
         }
       }
     }
   }
   hessian_pattern_.Finalize(&hessian_);
   jacobian_pattern_.Finalize(&jacobian_);
-  for (size_t i = 0; i < blocks_.size(); ++i) {
-    Workspace& w = workspaces_[i];
-    for (Workspace::Pair& pair : w.pairs) {
-      pair.block_id =
-          hessian_pattern_.BlockId(blocks_[i]->parameters[pair.p].variable,
-                                   blocks_[i]->parameters[pair.q].variable);
-    }
-    if (!w.jacobian_block_ids.empty()) {
-      const int row_block =
-          static_cast<int>(blocks_[i] - program.constraint_blocks.data());
-      for (size_t p = 0; p < blocks_[i]->parameters.size(); ++p) {
-        const int v = blocks_[i]->parameters[p].variable;
-        if (v >= 0) {
-          w.jacobian_block_ids[p] = jacobian_pattern_.BlockId(row_block, v);
-        }
-      }
-    }
-  }
   for (int v = 0; v < num_variables; ++v) {
     const int id = hessian_pattern_.BlockId(v, v);
     for (int k = 0; k < program.variables[v].tangent_size; ++k) {
@@ -457,9 +439,8 @@ void Evaluator::Assemble(bool derivatives) {
             gradient_.segment(variable.tangent_offset, variable.tangent_size);
         if (block.kind == FunctionKind::kResidual) {
           gradient.noalias() +=
-              jacobian.transpose() *
-              Eigen::Map<const Eigen::VectorXd>(w.values.data(),
-                                                block.num_rows);
+              jacobian.transpose() * Eigen::Map<const Eigen::VectorXd>(
+                                         w.values.data(), block.num_rows);
         } else {
           gradient += jacobian.row(0).transpose();
         }

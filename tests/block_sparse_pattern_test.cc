@@ -151,6 +151,19 @@ TEST(BlockSparsePattern, RectangularMatchesDenseReference) {
   EXPECT_EQ(Eigen::MatrixXd(matrix), reference);
 }
 
+TEST(BlockSparsePattern, AddBlockReturnsOneStableIdPerBlock) {
+  BlockSparsePattern pattern({2, 1}, {1, 2}, /*lower_triangular=*/false);
+  const int a = pattern.AddBlock(1, 0);
+  const int b = pattern.AddBlock(0, 1);
+  EXPECT_NE(a, b);
+  EXPECT_EQ(pattern.AddBlock(1, 0), a);  // adding again keeps the id
+  Eigen::SparseMatrix<double> matrix;
+  pattern.Finalize(&matrix);
+  EXPECT_EQ(pattern.BlockId(1, 0), a);
+  EXPECT_EQ(pattern.BlockId(0, 1), b);
+  EXPECT_EQ(pattern.BlockId(0, 0), -1);
+}
+
 TEST(BlockSparsePattern, DiagonalBlockIgnoresItsUpperTriangle) {
   BlockSparsePattern pattern({3}, {3}, /*lower_triangular=*/true);
   pattern.AddBlock(0, 0);
