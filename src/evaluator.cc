@@ -89,6 +89,7 @@ Evaluator::Evaluator(const Program& program, const EvaluatorOptions& options)
     blocks_.push_back(&b);
   for (const FunctionBlock& b : program.objective_terms) blocks_.push_back(&b);
   workspaces_.resize(blocks_.size());
+  block_ok_.resize(blocks_.size());
   plus_jacobians_.resize(program.variables.size());
   for (size_t v = 0; v < program.variables.size(); ++v) {
     plus_jacobians_[v].resize(program.variables[v].ambient_size *
@@ -382,14 +383,13 @@ bool Evaluator::EvaluateBlocks(const double* x, bool derivatives,
           }
         });
   }
-  std::vector<char> ok(blocks_.size(), 1);
-  ParallelFor(options_.num_threads, static_cast<int>(blocks_.size()),
-              [&](int i) {
-                ok[i] = EvaluateBlock(i, x, derivatives, multipliers) ? 1 : 0;
-              });
+  ParallelFor(
+      options_.num_threads, static_cast<int>(blocks_.size()), [&](int i) {
+        block_ok_[i] = EvaluateBlock(i, x, derivatives, multipliers) ? 1 : 0;
+      });
   bool all_ok = true;
   for (size_t i = 0; i < blocks_.size(); ++i) {
-    if (!ok[i]) {
+    if (!block_ok_[i]) {
       if (error != nullptr) {
         *error = blocks_[i]->name +
                  " failed to evaluate or returned a non-finite value";

@@ -77,6 +77,9 @@ class Evaluator {
   // included), objective terms.
   std::vector<const FunctionBlock*> blocks_;
   std::vector<Workspace> workspaces_;
+  // Per block: did its last evaluation succeed (char, not bool, so that
+  // threads write distinct bytes).
+  std::vector<char> block_ok_;
   // PlusJacobian of each variable at the current x (ambient × tangent,
   // row-major).
   std::vector<std::vector<double>> plus_jacobians_;
