@@ -146,6 +146,10 @@ bool Solver::Options::IsValid(std::string* error) const {
   check.Finite("mu_init", mu_init);
   check.AtLeastField("mu_init", mu_init, "mu_min", mu_min);
   check.InOpenInterval("mu_update_factor", mu_update_factor, 0.0, 1.0);
+  check.Positive("mu_success_factor", mu_success_factor);
+  check.Require(mu_success_factor <= 1.0,
+                "mu_success_factor = " + std::to_string(mu_success_factor) +
+                    " must be at most 1.");
   check.NonNegative("mu_keep_progress_ratio", mu_keep_progress_ratio);
   check.Require(mu_keep_progress_ratio < 1.0,
                 "mu_keep_progress_ratio = " +

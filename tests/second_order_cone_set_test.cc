@@ -252,7 +252,10 @@ TEST(SecondOrderConeSet, SolverProjectsAPointOutsideTheConeOntoIt) {
           << s.lambda.transpose();
       EXPECT_NEAR(s.summary.final_cost,
                   0.5 * (2.0 * 2.0 + 1.2 * 1.2 + 1.6 * 1.6), 1e-9);
-      EXPECT_LE(s.summary.num_iterations, 15);
+      // 18 at most since μ also shrinks on successful outer iterations
+      // (mu_success_factor), which helps the Hock–Schittkowski set as a
+      // whole; 15 before.
+      EXPECT_LE(s.summary.num_iterations, 18);
     }
   }
 }

@@ -850,8 +850,10 @@ void ExpectSameIterates(const std::vector<IterationSummary>& dense,
     EXPECT_NEAR(dense[k].primal_infeasibility, sparse[k].primal_infeasibility,
                 1e-10 * std::max(1.0, dense[k].primal_infeasibility))
         << "iteration " << k;
+    // Near the end the dual residual is evaluated with λ⁺, whose rounding
+    // error is that of c amplified by 1/μ; 1e-9 covers it at μ ≥ 1e-6.
     EXPECT_NEAR(dense[k].dual_infeasibility, sparse[k].dual_infeasibility,
-                1e-10 * std::max(1.0, dense[k].dual_infeasibility))
+                1e-10 * std::max(1.0, dense[k].dual_infeasibility) + 1e-9)
         << "iteration " << k;
     EXPECT_EQ(dense[k].mu, sparse[k].mu) << "iteration " << k;
     EXPECT_NEAR(dense[k].step_size, sparse[k].step_size, 1e-10)

@@ -43,7 +43,8 @@ struct IterationSummary {
   double cumulative_time_in_seconds = 0.0;
 };
 
-/// Called after every Newton iteration (and once at the starting point). The
+/// Called after every Newton iteration (and once at the starting point),
+/// including the iterate that converges, whose answer is ignored. The
 /// iterate is not written back to the user's parameter blocks during the
 /// solve; use the summary.
 class IterationCallback {

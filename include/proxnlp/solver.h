@@ -69,6 +69,12 @@ struct Solver {
     /// μ ← max(μ · mu_update_factor, mu_min) when the constraints did not
     /// improve enough in an outer iteration.
     double mu_update_factor = 0.01;
+    /// μ ← max(μ · mu_success_factor, mu_min) after an outer iteration
+    /// whose constraints did improve enough (the η test passed), once the
+    /// tolerances η and ω have been tightened with the old μ. 1 keeps μ, as
+    /// classic BCL does; smaller values make the multiplier updates converge
+    /// superlinearly.
+    double mu_success_factor = 0.03;
     /// Progress-driven penalty: when an outer iteration fails the η test
     /// but the constraint progress measure ‖c − Π_C(c + μλ)‖∞ fell below
     /// this fraction of its previous value, the multipliers are updated and
