@@ -26,3 +26,13 @@ if(TARGET pose_graph_sphere AND EXISTS ${PROXNLP_G2O_DIR}/sphere2500.g2o)
     COMMAND pose_graph_sphere --g2o=${PROXNLP_G2O_DIR}/sphere2500.g2o
             --max_poses=300)
 endif()
+
+# double_pendulum: the swing-up of the trajectory benchmark
+# (benchmarks/trajectory/), solved to the paper's tolerance with the
+# Gauss–Newton Hessian; ctest runs a short horizon.
+find_package(gflags REQUIRED)
+add_executable(double_pendulum double_pendulum.cc)
+target_include_directories(double_pendulum PRIVATE
+  ${PROJECT_SOURCE_DIR}/benchmarks)
+target_link_libraries(double_pendulum PRIVATE proxnlp gflags)
+add_test(NAME example_double_pendulum COMMAND double_pendulum)
