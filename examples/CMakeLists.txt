@@ -36,3 +36,8 @@ target_include_directories(double_pendulum PRIVATE
   ${PROJECT_SOURCE_DIR}/benchmarks)
 target_link_libraries(double_pendulum PRIVATE proxnlp gflags)
 add_test(NAME example_double_pendulum COMMAND double_pendulum)
+
+# se2_barycenter: three poses on proxnlp::SE2Manifold, free and in a disc.
+add_executable(se2_barycenter se2_barycenter.cc)
+target_link_libraries(se2_barycenter PRIVATE proxnlp gflags)
+add_test(NAME example_se2_barycenter COMMAND se2_barycenter)
