@@ -26,7 +26,8 @@
 #include "gflags/gflags.h"
 #include "plotting.h"
 #include "proxnlp/proxnlp.h"
-#include "trajectory/double_pendulum.h"
+// SwingUpProblem, and through it the model of trajectory/double_pendulum.h
+// (DoublePendulumStep).
 #include "trajectory/swing_up_problem.h"
 
 DEFINE_int32(num_intervals, 60,
@@ -83,32 +84,33 @@ class ConvergenceRecorder final : public proxnlp::IterationCallback {
 
 // Plots: angles and torques over time; primal and dual infeasibility per
 // iteration on a log scale.
-bool WritePlots(const std::string& dir, SwingUpProblem& swing_up,
+bool WritePlots(const std::string& dir, SwingUpProblem* swing_up,
                 const std::vector<std::vector<double>>& simulated,
                 const ConvergenceRecorder& recorder,
                 const proxnlp::Solver::Summary& summary, double dt,
                 double max_torque, double primal_tolerance,
                 double dual_tolerance) {
-  const int n = swing_up.num_intervals();
+  const int n = swing_up->num_intervals();
   std::vector<std::vector<double>> trajectory;
   for (int k = 0; k <= n; ++k) {
-    const double* x = swing_up.state(k);
+    const double* x = swing_up->state(k);
     // The torque of the last knot repeats the last control so that the
     // step plot closes at the end of the horizon.
-    const double* u = swing_up.control(std::min(k, n - 1));
-    trajectory.push_back({k * dt, x[0], x[1], u[0], u[1], simulated[k][0],
-                          simulated[k][1]});
+    const double* u = swing_up->control(std::min(k, n - 1));
+    trajectory.push_back(
+        {k * dt, x[0], x[1], u[0], u[1], simulated[k][0], simulated[k][1]});
   }
   std::vector<std::vector<double>> convergence;
   for (const ConvergenceRecorder::Row& row : recorder.rows()) {
-    convergence.push_back({static_cast<double>(row.iteration), row.primal,
-                           row.dual, row.mu});
+    convergence.push_back(
+        {static_cast<double>(row.iteration), row.primal, row.dual, row.mu});
   }
   // The solver ends on the converged iterate without calling the callbacks
   // on it; its row is in the summary, and the plot shows it.
-  const proxnlp::IterationSummary& last = summary.iterations.back();
-  if (recorder.rows().empty() ||
-      recorder.rows().back().iteration < last.iteration) {
+  if (!summary.iterations.empty() &&
+      (recorder.rows().empty() || recorder.rows().back().iteration <
+                                      summary.iterations.back().iteration)) {
+    const proxnlp::IterationSummary& last = summary.iterations.back();
     convergence.push_back({static_cast<double>(last.iteration),
                            last.primal_infeasibility, last.dual_infeasibility,
                            last.mu});
@@ -185,7 +187,7 @@ int main(int argc, char** argv) {
       !(FLAGS_primal_tolerance > 0.0) || !(FLAGS_dual_tolerance > 0.0) ||
       (FLAGS_hessian != "GAUSS_NEWTON" && FLAGS_hessian != "EXACT")) {
     std::cerr << "Need num_intervals >= 2, positive max_torque and "
-                 "tolerance, hessian GAUSS_NEWTON or EXACT.\n";
+                 "tolerances, hessian GAUSS_NEWTON or EXACT.\n";
     return 2;
   }
 
@@ -248,23 +250,25 @@ int main(int argc, char** argv) {
     }
   }
   // [checks]
+  std::printf("swing-up: N = %d (%.2f s), %s Hessian, %d iterations, %.3f s\n",
+              n, n * dt, FLAGS_hessian.c_str(), summary.num_iterations,
+              summary.total_time_in_seconds);
   std::printf(
-      "swing-up: N = %d (%.2f s), %s Hessian, %d iterations, %.3f s\n", n,
-      n * dt, FLAGS_hessian.c_str(), summary.num_iterations,
-      summary.total_time_in_seconds);
-  std::printf("  max defect or bound violation %.2e; knot x_N is %.2e from "
-              "upright\n",
-              swing_up.MaxViolation(), swing_up.TerminalError());
-  std::printf("  re-simulated final state: (%.6f, %.6f, %.6f, %.6f), "
-              "distance to upright %.2e\n",
-              x_end[0], x_end[1], x_end[2], x_end[3], terminal_error);
-  std::printf("  max |torque| %.6f (limit %.3f), %d of %d knots saturated "
-              "(%.0f ms)\n",
-              max_abs_torque, FLAGS_max_torque, num_saturated, n,
-              1000.0 * num_saturated * dt);
+      "  max defect or bound violation %.2e; knot x_N is %.2e from "
+      "upright\n",
+      swing_up.MaxViolation(), swing_up.TerminalError());
+  std::printf(
+      "  re-simulated final state: (%.6f, %.6f, %.6f, %.6f), "
+      "distance to upright %.2e\n",
+      x_end[0], x_end[1], x_end[2], x_end[3], terminal_error);
+  std::printf(
+      "  max |torque| %.6f (limit %.3f), %d of %d knots saturated "
+      "(%.0f ms)\n",
+      max_abs_torque, FLAGS_max_torque, num_saturated, n,
+      1000.0 * num_saturated * dt);
 
   if (!FLAGS_plot_dir.empty()) {
-    WritePlots(FLAGS_plot_dir, swing_up, simulated, recorder, summary, dt,
+    WritePlots(FLAGS_plot_dir, &swing_up, simulated, recorder, summary, dt,
                FLAGS_max_torque, FLAGS_primal_tolerance, FLAGS_dual_tolerance);
   }
 

@@ -43,9 +43,10 @@ namespace {
 
 using Pose = std::array<double, 3>;  // (x, y, θ), as SE2Manifold stores it
 
-// The three poses of the paper's figure (positions in m, headings in rad).
-const std::vector<Pose> kPoses = {
-    {0.0, 0.0, 0.0}, {3.0, 0.5, 1.2}, {1.0, 2.5, -0.9}};
+// Three poses with different headings (positions in m, headings in rad);
+// the paper does not list the poses of its figure.
+constexpr std::array<Pose, 3> kPoses = {
+    {{0.0, 0.0, 0.0}, {3.0, 0.5, 1.2}, {1.0, 2.5, -0.9}}};
 
 // [functor]
 // r = Log(g⁻¹ gᵢ) ∈ se(2), coordinates (ρ_x, ρ_y, φ) as SE2Manifold::Minus
@@ -58,6 +59,7 @@ struct LogToTarget {
 
   template <typename T>
   bool operator()(const T* g, T* r) const {
+    using std::abs;
     using std::atan2;
     using std::cos;
     using std::sin;
@@ -93,8 +95,8 @@ struct InsideDisc {
 
   template <typename T>
   bool operator()(const T* g, T* c) const {
-    c[0] = (g[0] - cx) * (g[0] - cx) + (g[1] - cy) * (g[1] - cy) -
-           radius * radius;
+    c[0] =
+        (g[0] - cx) * (g[0] - cx) + (g[1] - cy) * (g[1] - cy) - radius * radius;
     return true;
   }
 
@@ -107,8 +109,7 @@ struct InsideDisc {
 void AddBarycenterCost(ceres::Problem* objective, double* g) {
   for (const Pose& pose : kPoses) {
     objective->AddResidualBlock(
-        new proxnlp::AutoDiffFunction<LogToTarget, 3, 3>(
-            new LogToTarget(pose)),
+        new proxnlp::AutoDiffFunction<LogToTarget, 3, 3>(new LogToTarget(pose)),
         nullptr, g);
   }
   objective->SetManifold(g, new proxnlp::SE2Manifold);
@@ -117,13 +118,17 @@ void AddBarycenterCost(ceres::Problem* objective, double* g) {
 
 // --- Independent checks (plain double, SE2Manifold's Plus and Minus) -------
 
-const proxnlp::SE2Manifold kManifold;
+// The manifold the solver uses, for Plus and Minus in plain double.
+const proxnlp::SE2Manifold& Manifold() {
+  static const auto* const manifold = new proxnlp::SE2Manifold;
+  return *manifold;
+}
 
 double Cost(const Pose& g) {
   double cost = 0.0;
   for (const Pose& pose : kPoses) {
     double r[3];
-    kManifold.Minus(pose.data(), g.data(), r);
+    Manifold().Minus(pose.data(), g.data(), r);
     cost += 0.5 * (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
   }
   return cost;
@@ -145,9 +150,9 @@ std::array<double, 3> TangentGradient(
     double delta[3] = {0.0, 0.0, 0.0};
     Pose plus, minus;
     delta[j] = kStep;
-    kManifold.Plus(g.data(), delta, plus.data());
+    Manifold().Plus(g.data(), delta, plus.data());
     delta[j] = -kStep;
-    kManifold.Plus(g.data(), delta, minus.data());
+    Manifold().Plus(g.data(), delta, minus.data());
     gradient[j] = (f(plus) - f(minus)) / (2.0 * kStep);
   }
   return gradient;
@@ -163,7 +168,7 @@ std::array<double, 3> SumOfLogs(const Pose& g) {
   std::array<double, 3> sum = {0.0, 0.0, 0.0};
   for (const Pose& pose : kPoses) {
     double r[3];
-    kManifold.Minus(pose.data(), g.data(), r);
+    Manifold().Minus(pose.data(), g.data(), r);
     for (int j = 0; j < 3; ++j) sum[j] += r[j];
   }
   return sum;
@@ -176,7 +181,7 @@ Pose ExponentialBarycenter() {
   for (int iteration = 0; iteration < 1000; ++iteration) {
     std::array<double, 3> step = SumOfLogs(e);
     for (double& s : step) s /= static_cast<double>(kPoses.size());
-    kManifold.Plus(e.data(), step.data(), e.data());
+    Manifold().Plus(e.data(), step.data(), e.data());
     if (MaxAbs(step) < 1e-15) break;
   }
   return e;
@@ -190,7 +195,7 @@ double FunctorAgainstManifold(const Pose& g) {
     double from_functor[3], from_manifold[3];
     const LogToTarget functor(pose);
     functor(g.data(), from_functor);
-    kManifold.Minus(pose.data(), g.data(), from_manifold);
+    Manifold().Minus(pose.data(), g.data(), from_manifold);
     for (int j = 0; j < 3; ++j) {
       difference =
           std::max(difference, std::abs(from_functor[j] - from_manifold[j]));
@@ -215,8 +220,8 @@ Outcome SolveBarycenter(proxnlp::HessianApproximation hessian, bool disc) {
   proxnlp::ConstraintBlockId disc_id = nullptr;
   if (disc) {
     disc_id = problem.AddInequalityConstraintBlock(
-        new proxnlp::AutoDiffFunction<InsideDisc, 1, 3>(new InsideDisc(
-            kPoses[0][0], kPoses[0][1], FLAGS_disc_radius)),
+        new proxnlp::AutoDiffFunction<InsideDisc, 1, 3>(
+            new InsideDisc(kPoses[0][0], kPoses[0][1], FLAGS_disc_radius)),
         outcome.g.data());
   }
   proxnlp::Solver::Options options;
@@ -238,12 +243,12 @@ Outcome SolveBarycenter(proxnlp::HessianApproximation hessian, bool disc) {
 void AppendGeodesic(const Pose& g, const Pose& target,
                     std::vector<std::vector<double>>* rows) {
   double r[3];
-  kManifold.Minus(target.data(), g.data(), r);
+  Manifold().Minus(target.data(), g.data(), r);
   for (int k = 0; k <= 40; ++k) {
     const double s = k / 40.0;
     const double delta[3] = {s * r[0], s * r[1], s * r[2]};
     Pose point;
-    kManifold.Plus(g.data(), delta, point.data());
+    Manifold().Plus(g.data(), delta, point.data());
     rows->push_back({point[0], point[1]});
   }
 }
@@ -252,9 +257,10 @@ void AppendGeodesic(const Pose& g, const Pose& target,
 void AppendTriangle(const Pose& g, double size,
                     std::vector<std::vector<double>>* rows) {
   const double c = std::cos(g[2]), s = std::sin(g[2]);
-  const double body[4][2] = {
-      {size, 0.0}, {-0.6 * size, 0.5 * size}, {-0.6 * size, -0.5 * size},
-      {size, 0.0}};
+  const double body[4][2] = {{size, 0.0},
+                             {-0.6 * size, 0.5 * size},
+                             {-0.6 * size, -0.5 * size},
+                             {size, 0.0}};
   for (const auto& p : body) {
     rows->push_back({g[0] + c * p[0] - s * p[1], g[1] + s * p[0] + c * p[1]});
   }
@@ -284,8 +290,8 @@ bool WritePlot(const std::string& dir, const Pose& free, const Pose& held,
                       free_pose) ||
       !ex::WriteTable(dir + "/se2_barycenter_held.dat", "x y (triangle)",
                       held_pose) ||
-      !ex::WriteTable(dir + "/se2_barycenter_exponential.dat",
-                      "x y (triangle)", exponential_pose) ||
+      !ex::WriteTable(dir + "/se2_barycenter_exponential.dat", "x y (triangle)",
+                      exponential_pose) ||
       !ex::WriteTable(dir + "/se2_barycenter_free_geodesics.dat",
                       "x y (arcs g Exp(s Log(g^-1 g_i)))", free_arcs) ||
       !ex::WriteTable(dir + "/se2_barycenter_held_geodesics.dat",
@@ -373,36 +379,38 @@ int main(int argc, char** argv) {
         held_gradient[j] + held.multiplier * disc_gradient[j];
   }
   // [checks]
-  const double gn_distance =
-      std::max({std::abs(gauss_newton.g[0] - g[0]),
-                std::abs(gauss_newton.g[1] - g[1]),
-                std::abs(gauss_newton.g[2] - g[2])});
+  const double gn_distance = std::max({std::abs(gauss_newton.g[0] - g[0]),
+                                       std::abs(gauss_newton.g[1] - g[1]),
+                                       std::abs(gauss_newton.g[2] - g[2])});
   const std::array<double, 3> sum_of_logs = SumOfLogs(g);
   const Pose exponential = ExponentialBarycenter();
 
   PrintPose("barycenter g", g);
-  std::printf("  F(g) = %.12f; %d Newton iterations (%.3f ms), %d "
-              "Gauss-Newton iterations (%.3f ms), the two differ by %.1e\n",
-              Cost(g), newton.summary.num_iterations,
-              1e3 * newton.summary.total_time_in_seconds,
-              gauss_newton.summary.num_iterations,
-              1e3 * gauss_newton.summary.total_time_in_seconds, gn_distance);
+  std::printf(
+      "  F(g) = %.12f; %d Newton iterations (%.3f ms), %d "
+      "Gauss-Newton iterations (%.3f ms), the two differ by %.1e\n",
+      Cost(g), newton.summary.num_iterations,
+      1e3 * newton.summary.total_time_in_seconds,
+      gauss_newton.summary.num_iterations,
+      1e3 * gauss_newton.summary.total_time_in_seconds, gn_distance);
   std::printf("  tangent gradient of F by central differences: %.2e\n",
               MaxAbs(gradient));
   std::printf("  functor residuals vs SE2Manifold::Minus: %.2e\n",
               FunctorAgainstManifold(g));
-  std::printf("  Σ Log(g⁻¹ gᵢ) = (%.6f, %.6f, %.6f): not zero, g is not the "
-              "exponential barycenter\n",
-              sum_of_logs[0], sum_of_logs[1], sum_of_logs[2]);
+  std::printf(
+      "  Σ Log(g⁻¹ gᵢ) = (%.6f, %.6f, %.6f): not zero, g is not the "
+      "exponential barycenter\n",
+      sum_of_logs[0], sum_of_logs[1], sum_of_logs[2]);
   PrintPose("exponential barycenter e (Σ Log(e⁻¹ gᵢ) = 0)", exponential);
   std::printf("  F(e) = %.12f, |Σ Log(e⁻¹ gᵢ)| = %.1e\n", Cost(exponential),
               MaxAbs(SumOfLogs(exponential)));
   PrintPose("held in the disc", held.g);
-  std::printf("  F = %.12f; %d iterations (%.3f ms); disc constraint %.2e, "
-              "multiplier %.10f\n",
-              Cost(held.g), held.summary.num_iterations,
-              1e3 * held.summary.total_time_in_seconds, DiscConstraint(held.g),
-              held.multiplier);
+  std::printf(
+      "  F = %.12f; %d iterations (%.3f ms); disc constraint %.2e, "
+      "multiplier %.10f\n",
+      Cost(held.g), held.summary.num_iterations,
+      1e3 * held.summary.total_time_in_seconds, DiscConstraint(held.g),
+      held.multiplier);
   std::printf("  tangent gradient of F + λ c by central differences: %.2e\n",
               MaxAbs(lagrangian_gradient));
 
@@ -425,16 +433,21 @@ int main(int argc, char** argv) {
     std::printf("FAILED: the gradient of F does not vanish at g\n");
     ok = false;
   }
-  if (!(Cost(g) < Cost(exponential) && Cost(g) < Cost(held.g))) {
-    std::printf("FAILED: F(g) is not below F at the other two points\n");
+  if (!(Cost(g) < Cost(exponential) && Cost(g) <= Cost(held.g) + 1e-12)) {
+    std::printf(
+        "FAILED: F(g) is above F at the held or the exponential barycenter\n");
     ok = false;
   }
   if (!(gn_distance <= 1e-7)) {
     std::printf("FAILED: Newton and Gauss-Newton disagree\n");
     ok = false;
   }
-  if (!(std::abs(DiscConstraint(held.g)) <= 1e-8) ||
-      !(held.multiplier > 0.0) ||
+  // KKT of c(g) ≤ 0: feasible, λ ≥ 0, λ c = 0, ∇F + λ∇c = 0. With the
+  // default radius the disc is active (λ > 0); a disc that holds the free
+  // barycenter gives λ = 0 and the free solution.
+  const double c_held = DiscConstraint(held.g);
+  if (!(c_held <= 1e-8) || !(held.multiplier >= 0.0) ||
+      !(std::abs(held.multiplier * c_held) <= 1e-8) ||
       !(MaxAbs(lagrangian_gradient) <= kGradientTolerance)) {
     std::printf("FAILED: the KKT conditions of the held barycenter\n");
     ok = false;
