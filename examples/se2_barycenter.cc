@@ -55,7 +55,7 @@ constexpr std::array<Pose, 3> kPoses = {
 //
 //   V(φ)⁻¹ = [[a, φ/2], [−φ/2, a]],   a = (φ/2) cot(φ/2).
 struct LogToTarget {
-  explicit LogToTarget(const Pose& target) : target(target) {}
+  explicit LogToTarget(const Pose& target_pose) : target(target_pose) {}
 
   template <typename T>
   bool operator()(const T* g, T* r) const {
@@ -90,8 +90,8 @@ struct LogToTarget {
 
 // ‖(x, y) − centre‖² − R² ≤ 0: the position in a disc.
 struct InsideDisc {
-  InsideDisc(double cx, double cy, double radius)
-      : cx(cx), cy(cy), radius(radius) {}
+  InsideDisc(double centre_x, double centre_y, double disc_radius)
+      : cx(centre_x), cy(centre_y), radius(disc_radius) {}
 
   template <typename T>
   bool operator()(const T* g, T* c) const {
