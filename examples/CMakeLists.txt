@@ -27,9 +27,10 @@ if(TARGET pose_graph_sphere AND EXISTS ${PROXNLP_G2O_DIR}/sphere2500.g2o)
             --max_poses=300)
 endif()
 
-# double_pendulum: the swing-up of the trajectory benchmark
-# (benchmarks/trajectory/), solved to the paper's tolerance with the
-# Gauss–Newton Hessian; ctest runs a short horizon.
+# double_pendulum: the swing-up model of the trajectory benchmark (its
+# headers in benchmarks/trajectory/), solved to the paper's tolerance with
+# the Gauss–Newton Hessian; ctest runs the documented setting (N = 60), a
+# solve of a few hundredths of a second.
 find_package(gflags REQUIRED)
 add_executable(double_pendulum double_pendulum.cc)
 target_include_directories(double_pendulum PRIVATE
