@@ -7,7 +7,9 @@
 // reused as they are (benchmarks/trajectory/double_pendulum.h and
 // swing_up_problem.h): a fully actuated double pendulum of two point masses,
 // RK4 steps, one shooting-defect equality block per interval, the torques
-// boxed by parameter bounds, a quadratic cost towards upright rest.
+// boxed by parameter bounds, a quadratic cost towards upright rest. Unlike
+// the benchmark, the knots start on the straight line from hanging to
+// upright, not at the (feasible) hanging state.
 //
 // The program solves it, records the primal and dual infeasibility of every
 // iteration through an IterationCallback, checks the answer independently
@@ -46,6 +48,10 @@ DEFINE_string(hessian, "GAUSS_NEWTON",
 DEFINE_double(terminal_tolerance, 1e-2,
               "Largest |x_N − upright| (rad, rad/s) accepted for the "
               "re-simulated trajectory.");
+DEFINE_bool(hanging_start, false,
+            "Start every knot hanging at rest (the trajectory benchmark's "
+            "feasible start) instead of on the straight line from hanging "
+            "to upright.");
 DEFINE_bool(progress, false, "Print one line per iteration.");
 DEFINE_string(plot_dir, "",
               "If set, write the data tables and "
@@ -197,6 +203,18 @@ int main(int argc, char** argv) {
   swing_up_options.max_torque = FLAGS_max_torque;
   SwingUpProblem swing_up(swing_up_options);
 
+  if (!FLAGS_hanging_start) {
+    // Multiple shooting lets the knots start off the dynamics: on the
+    // straight line from hanging to upright, at the constant speed that
+    // covers it in the horizon (the torques start at 0).
+    const int n = swing_up.num_intervals();
+    const double speed = M_PI / (n * swing_up_options.pendulum.time_step);
+    for (int k = 1; k <= n; ++k) {
+      double* x = swing_up.state(k);
+      x[0] = x[1] = M_PI * k / n;
+      x[2] = x[3] = speed;
+    }
+  }
   ceres::Problem objective;
   swing_up.AddCost(&objective);  // tracking residuals, torque bounds, x0 fixed
   proxnlp::Problem problem(&objective);
