@@ -26,3 +26,19 @@ if(TARGET pose_graph_sphere AND EXISTS ${PROXNLP_G2O_DIR}/sphere2500.g2o)
     COMMAND pose_graph_sphere --g2o=${PROXNLP_G2O_DIR}/sphere2500.g2o
             --max_poses=300)
 endif()
+
+# double_pendulum: the swing-up model of the trajectory benchmark (its
+# headers in benchmarks/trajectory/), solved to the paper's tolerance with
+# the Gauss–Newton Hessian; ctest runs the documented setting (N = 60), a
+# solve of a few hundredths of a second.
+find_package(gflags REQUIRED)
+add_executable(double_pendulum double_pendulum.cc)
+target_include_directories(double_pendulum PRIVATE
+  ${PROJECT_SOURCE_DIR}/benchmarks)
+target_link_libraries(double_pendulum PRIVATE proxnlp gflags)
+add_test(NAME example_double_pendulum COMMAND double_pendulum)
+
+# se2_barycenter: three poses on proxnlp::SE2Manifold, free and in a disc.
+add_executable(se2_barycenter se2_barycenter.cc)
+target_link_libraries(se2_barycenter PRIVATE proxnlp gflags)
+add_test(NAME example_se2_barycenter COMMAND se2_barycenter)
