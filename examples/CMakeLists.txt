@@ -26,3 +26,13 @@ if(TARGET pose_graph_sphere AND EXISTS ${PROXNLP_G2O_DIR}/sphere2500.g2o)
     COMMAND pose_graph_sphere --g2o=${PROXNLP_G2O_DIR}/sphere2500.g2o
             --max_poses=300)
 endif()
+
+# ur10_reach: a UR10-like arm reaching waypoints around cylinders (paper
+# fig. 3); ctest runs a coarse trajectory (the documented setting of
+# scripts/example-plots has 60 intervals).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ur10_reach.cc)
+  find_package(gflags REQUIRED)
+  add_executable(ur10_reach ur10_reach.cc)
+  target_link_libraries(ur10_reach PRIVATE proxnlp gflags)
+  add_test(NAME example_ur10_reach COMMAND ur10_reach --num_intervals=15)
+endif()
