@@ -86,9 +86,8 @@ struct DhRow {
   double alpha;
 };
 constexpr DhRow kUr10Dh[kNumJoints] = {
-    {0.1273, 0.0, M_PI / 2},     {0.0, -0.612, 0.0},
-    {0.0, -0.5723, 0.0},         {0.163941, 0.0, M_PI / 2},
-    {0.1157, 0.0, -M_PI / 2},    {0.0922, 0.0, 0.0},
+    {0.1273, 0.0, M_PI / 2},   {0.0, -0.612, 0.0},       {0.0, -0.5723, 0.0},
+    {0.163941, 0.0, M_PI / 2}, {0.1157, 0.0, -M_PI / 2}, {0.0922, 0.0, 0.0},
 };
 
 // Origins of DH frames 1..6 in the base frame, for any scalar type (double,
@@ -149,10 +148,8 @@ std::array<Cylinder, kNumCylinders> Obstacles() {
   return {{
       {"post A", Vector3d(-0.45, -0.75, 0.0), Vector3d::UnitZ(), 0.08, 0.0,
        1.2},
-      {"post B", Vector3d(0.35, -0.55, 0.0), Vector3d::UnitZ(), 0.08, 0.0,
-       1.2},
-      {"bar", Vector3d(0.3, 0.0, 0.5), Vector3d::UnitY(), 0.06, -1.1,
-       0.3},
+      {"post B", Vector3d(0.35, -0.55, 0.0), Vector3d::UnitZ(), 0.08, 0.0, 1.2},
+      {"bar", Vector3d(0.3, 0.0, 0.5), Vector3d::UnitY(), 0.06, -1.1, 0.3},
   }};
 }
 
@@ -414,6 +411,7 @@ std::vector<std::vector<double>> CylinderWireframes(
 void WritePlots(const std::string& dir, double dt,
                 const std::vector<JointVector>& start,
                 const std::vector<JointVector>& q,
+                const std::vector<JointVector>& v,
                 const std::vector<Waypoint>& waypoints,
                 const std::array<Cylinder, kNumCylinders>& cylinders) {
   namespace ex = proxnlp::examples;
@@ -434,8 +432,8 @@ void WritePlots(const std::string& dir, double dt,
   }
   std::vector<int> snapshot_knots = {0};
   for (const Waypoint& w : waypoints) {
-    snapshot_knots.push_back(std::min(
-        num_knots - 1, static_cast<int>(std::lround(w.time / dt))));
+    snapshot_knots.push_back(
+        std::min(num_knots - 1, static_cast<int>(std::lround(w.time / dt))));
   }
   std::vector<std::vector<double>> clearance_rows;
   const auto clearances = AllClearances(q, cylinders);
@@ -444,39 +442,64 @@ void WritePlots(const std::string& dir, double dt,
     row.insert(row.end(), clearances[k].begin(), clearances[k].end());
     clearance_rows.push_back(row);
   }
-  bool ok = ex::WriteTable(dir + "/ur10_reach_path.dat",
-                           "t ee_x ee_y ee_z wrist_x wrist_y wrist_z "
-                           "start_ee_x start_ee_y start_ee_z",
-                           path) &&
-            ex::WriteTable(dir + "/ur10_reach_waypoints.dat", "t x y z",
-                           points) &&
-            ex::WriteTable(dir + "/ur10_reach_arm.dat", "x y z",
-                           ArmSnapshots(q, snapshot_knots)) &&
-            ex::WriteTable(dir + "/ur10_reach_cylinders.dat", "x y z",
-                           CylinderWireframes(cylinders, 0.0, true, 12)) &&
-            ex::WriteTable(dir + "/ur10_reach_cylinders_outline.dat", "x y z",
-                           CylinderWireframes(cylinders, 0.0, false, 4)) &&
-            ex::WriteTable(
-                dir + "/ur10_reach_cylinders_ee.dat", "x y z",
-                CylinderWireframes(cylinders, kSpheres[1].radius, false, 4)) &&
-            ex::WriteTable(
-                dir + "/ur10_reach_cylinders_wrist.dat", "x y z",
-                CylinderWireframes(cylinders, kSpheres[0].radius, false, 4)) &&
-            ex::WriteTable(dir + "/ur10_reach_clearance.dat",
-                           "t wrist-A wrist-B wrist-bar ee-A ee-B ee-bar",
-                           clearance_rows);
+  // Each velocity over its interval, as a fraction of its limit; the last
+  // row repeats the last interval so that gnuplot's steps reach the end.
+  std::vector<std::vector<double>> speed_rows;
+  const JointVector v_max = VelocityLimits();
+  for (int k = 0; k <= static_cast<int>(v.size()); ++k) {
+    const JointVector& vk = v[std::min<size_t>(k, v.size() - 1)];
+    std::vector<double> row = {k * dt};
+    for (int j = 0; j < kNumJoints; ++j) row.push_back(vk[j] / v_max[j]);
+    speed_rows.push_back(row);
+  }
+  bool ok =
+      ex::WriteTable(dir + "/ur10_reach_path.dat",
+                     "t ee_x ee_y ee_z wrist_x wrist_y wrist_z "
+                     "start_ee_x start_ee_y start_ee_z",
+                     path) &&
+      ex::WriteTable(dir + "/ur10_reach_waypoints.dat", "t x y z", points) &&
+      ex::WriteTable(dir + "/ur10_reach_arm.dat", "x y z",
+                     ArmSnapshots(q, snapshot_knots)) &&
+      ex::WriteTable(dir + "/ur10_reach_cylinders.dat", "x y z",
+                     CylinderWireframes(cylinders, 0.0, true, 12)) &&
+      ex::WriteTable(dir + "/ur10_reach_cylinders_outline.dat", "x y z",
+                     CylinderWireframes(cylinders, 0.0, false, 4)) &&
+      ex::WriteTable(
+          dir + "/ur10_reach_cylinders_ee.dat", "x y z",
+          CylinderWireframes(cylinders, kSpheres[1].radius, false, 4)) &&
+      ex::WriteTable(
+          dir + "/ur10_reach_cylinders_wrist.dat", "x y z",
+          CylinderWireframes(cylinders, kSpheres[0].radius, false, 4)) &&
+      ex::WriteTable(dir + "/ur10_reach_clearance.dat",
+                     "t wrist-A wrist-B wrist-bar ee-A ee-B ee-bar",
+                     clearance_rows) &&
+      ex::WriteTable(dir + "/ur10_reach_velocity.dat",
+                     "t v1/vmax1 ... v6/vmax6", speed_rows);
   if (!ok) return;
 
+  const char* const kCylinderColours[kNumCylinders] = {"#009e73", "#0072b2",
+                                                       "#d55e00"};
   std::string clearance_curves;
   for (int s = 0; s < kNumSpheres; ++s) {
     for (int o = 0; o < kNumCylinders; ++o) {
       clearance_curves += ",\\\n  'ur10_reach_clearance.dat' u 1:" +
                           std::to_string(2 + s * kNumCylinders + o) +
-                          " w lp pt 7 ps 0.5 lw 1.5 dt " +
-                          std::to_string(1 + s) + " title '" +
-                          kSpheres[s].name + " - " + cylinders[o].name + "'";
+                          " w lp pt 7 ps 0.4 lw 1.5 dt " +
+                          std::to_string(1 + 2 * s) + " lc rgb '" +
+                          kCylinderColours[o] + "' title '" + kSpheres[s].name +
+                          " - " + cylinders[o].name + "'";
     }
   }
+
+  // Dotted vertical lines at the waypoint times.
+  std::string waypoint_lines;
+  for (const Waypoint& w : waypoints) {
+    waypoint_lines += "set arrow from " + std::to_string(w.time) +
+                      ", graph 0 to " + std::to_string(w.time) +
+                      ", graph 1 nohead dt 3 lc rgb '#d62728'\n";
+  }
+  const std::string time_range =
+      "set xrange [0:" + std::to_string((num_knots - 1) * dt) + "]\n";
 
   // [plots]
   const std::string terminal =
@@ -492,8 +515,8 @@ void WritePlots(const std::string& dir, double dt,
       "notitle,\\\n"
       "  'ur10_reach_cylinders_wrist.dat' u A:B w l dt 3 lc rgb '#e67e22' "
       "notitle,\\\n"
-      "  'ur10_reach_path.dat' u (column(A+7)):(column(B+7)) w l dt 2 lc rgb "
-      "'#888888' notitle,\\\n"
+      "  'ur10_reach_path.dat' u (column(A+7)):(column(B+7)) w l dt 2 lw 1.5 "
+      "lc rgb '#777777' notitle,\\\n"
       "  'ur10_reach_path.dat' u (column(A+4)):(column(B+4)) w lp pt 7 ps 0.3 "
       "lc rgb '#e67e22' notitle,\\\n"
       "  'ur10_reach_path.dat' u (column(A+1)):(column(B+1)) w lp pt 7 ps 0.3 "
@@ -517,7 +540,7 @@ void WritePlots(const std::string& dir, double dt,
       "set xrange [-1.0:1.0]\nset yrange [-1.2:0.4]\nset zrange [0:1.2]\n"
       "set title '3D'\n"
       "splot 'ur10_reach_cylinders.dat' w l lc rgb '#9b59b6' notitle,\\\n"
-      "  'ur10_reach_path.dat' u 8:9:10 w l dt 2 lc rgb '#888888' "
+      "  'ur10_reach_path.dat' u 8:9:10 w l dt 2 lw 1.5 lc rgb '#777777' "
       "notitle,\\\n"
       "  'ur10_reach_arm.dat' w lp pt 6 ps 0.6 lc rgb '#2c3e50' notitle,\\\n"
       "  'ur10_reach_path.dat' u 5:6:7 w lp pt 7 ps 0.3 lc rgb '#e67e22' "
@@ -527,26 +550,41 @@ void WritePlots(const std::string& dir, double dt,
       "  'ur10_reach_waypoints.dat' u 2:3:4 w p pt 3 ps 2 lw 2 lc rgb "
       "'#d62728' notitle\n"
       "set size ratio -1\n" +
-      view2d(1, 2, "top (x-y)",
-             "set xlabel 'x [m]'\nset ylabel 'y [m]'\n"
-             "set xrange [-1.0:1.0]\nset yrange [-1.2:0.4]\n") +
-      view2d(1, 3, "front (x-z)",
-             "set xlabel 'x [m]'\nset ylabel 'z [m]'\n"
-             "set xrange [-1.0:1.0]\nset yrange [0:1.2]\n") +
-      view2d(2, 3, "side (y-z)",
-             "set xlabel 'y [m]'\nset ylabel 'z [m]'\n"
-             "set xrange [-1.2:0.4]\nset yrange [0:1.2]\n") +
-      "unset multiplot\n");
+          view2d(1, 2, "top (x-y)",
+                 "set xlabel 'x [m]'\nset ylabel 'y [m]'\n"
+                 "set xrange [-1.0:1.0]\nset yrange [-1.2:0.4]\n") +
+          view2d(1, 3, "front (x-z)",
+                 "set xlabel 'x [m]'\nset ylabel 'z [m]'\n"
+                 "set xrange [-1.0:1.0]\nset yrange [0:1.2]\n") +
+          view2d(2, 3, "side (y-z)",
+                 "set xlabel 'y [m]'\nset ylabel 'z [m]'\n"
+                 "set xrange [-1.2:0.4]\nset yrange [0:1.2]\n") +
+          "unset multiplot\n");
   ex::RunGnuplot(
       dir, "ur10_reach_clearance",
       terminal +
           "set output 'ur10_reach_clearance.png'\n"
           "set title 'Clearance of each sphere from each cylinder (>= 0 "
           "means no collision)'\n"
-          "set xlabel 'time [s]'\nset ylabel 'clearance [m]'\n"
-          "set key outside right\nset grid\n"
-          "plot 0 w l lc rgb 'black' lw 2 title 'zero'" +
-          clearance_curves + "\n");
+          "set xlabel 'time [s] (red: waypoint times)'\n"
+          "set ylabel 'clearance [m]'\n" +
+          time_range + "set key outside right\nset grid\n" + waypoint_lines +
+          "plot 0 w l lc rgb 'black' lw 2 title 'zero'" + clearance_curves +
+          "\n");
+  ex::RunGnuplot(
+      dir, "ur10_reach_velocity",
+      terminal +
+          "set output 'ur10_reach_velocity.png'\n"
+          "set title 'Joint velocities as fractions of their limits (base "
+          "and shoulder 120 deg/s, others 180 deg/s)'\n"
+          "set xlabel 'time [s] (red: waypoint times)'\n"
+          "set ylabel 'v_j / v_max,j'\n" +
+          time_range + waypoint_lines +
+          "set yrange [-1.15:1.15]\nset key outside right\nset grid\n"
+          "plot 1 w l lc rgb 'grey40' lw 3 dt 2 title 'limits', -1 w l lc "
+          "rgb 'grey40' lw 3 dt 2 notitle,\\\n"
+          "  for [j=1:6] 'ur10_reach_velocity.dat' u 1:(column(j+1)) w steps "
+          "lw 1.5 title sprintf('joint %d', j)\n");
   // [plots]
 }
 
@@ -613,9 +651,9 @@ int main(int argc, char** argv) {
   bool valid = true;
   for (int k = 0; k < n; ++k) {
     valid &= problem.AddEqualityConstraintBlock(
-                 new proxnlp::AutoDiffFunction<Dynamics, kNumJoints,
-                                               kNumJoints, kNumJoints,
-                                               kNumJoints>(new Dynamics(dt)),
+                 new proxnlp::AutoDiffFunction<Dynamics, kNumJoints, kNumJoints,
+                                               kNumJoints, kNumJoints>(
+                     new Dynamics(dt)),
                  q[k].data(), v[k].data(), q[k + 1].data()) != nullptr;
   }
   for (size_t w = 0; w < waypoints.size(); ++w) {
@@ -680,12 +718,13 @@ int main(int argc, char** argv) {
   int num_velocity_bounds_active = 0;
   double max_speed_ratio = 0.0;
   for (int k = 0; k < n; ++k) {
-    dynamics_error = std::max(
-        dynamics_error, (q[k + 1] - q[k] - dt * v[k]).lpNorm<Eigen::Infinity>());
+    dynamics_error =
+        std::max(dynamics_error,
+                 (q[k + 1] - q[k] - dt * v[k]).lpNorm<Eigen::Infinity>());
     for (int j = 0; j < kNumJoints; ++j) {
-      limit_violation = std::max({limit_violation, std::abs(v[k][j]) - v_max[j],
-                                  q_min[j] - q[k + 1][j],
-                                  q[k + 1][j] - q_max[j]});
+      limit_violation =
+          std::max({limit_violation, std::abs(v[k][j]) - v_max[j],
+                    q_min[j] - q[k + 1][j], q[k + 1][j] - q_max[j]});
       if (std::abs(v[k][j]) > v_max[j] - 1e-6) ++num_velocity_bounds_active;
       max_speed_ratio = std::max(max_speed_ratio, std::abs(v[k][j]) / v_max[j]);
     }
@@ -693,8 +732,8 @@ int main(int argc, char** argv) {
   const auto clearances = AllClearances(q, cylinders);
   // Knot 0 is data, not a variable: a start configuration in collision
   // would be an error of the model, so it is checked too.
-  double min_clearance = *std::min_element(clearances[0].begin(),
-                                           clearances[0].end());
+  double min_clearance =
+      *std::min_element(clearances[0].begin(), clearances[0].end());
   int num_active = 0;
   double largest_multiplier = 0.0;
   for (int k = 1; k <= n; ++k) {
@@ -710,8 +749,8 @@ int main(int argc, char** argv) {
   // Per sphere–cylinder pair: the smallest clearance of the start trajectory
   // and of the solution, and the number of knots where it is active.
   const auto start_clearances = AllClearances(start, cylinders);
-  std::printf("%-13s %-7s %12s %12s %7s\n", "sphere", "cylinder",
-              "start min", "solution min", "active");
+  std::printf("%-13s %-7s %12s %12s %7s\n", "sphere", "cylinder", "start min",
+              "solution min", "active");
   for (int s = 0; s < kNumSpheres; ++s) {
     for (int o = 0; o < kNumCylinders; ++o) {
       const int i = s * kNumCylinders + o;
@@ -747,8 +786,8 @@ int main(int argc, char** argv) {
       summary.num_outer_iterations, summary.total_time_in_seconds,
       summary.final_cost, summary.initial_cost, waypoint_error, dynamics_error,
       std::max(limit_violation, 0.0), num_velocity_bounds_active,
-      max_speed_ratio,
-      min_clearance, start_min_clearance, num_active, largest_multiplier);
+      max_speed_ratio, min_clearance, start_min_clearance, num_active,
+      largest_multiplier);
   if (!(waypoint_error <= 1e-4)) fail("a waypoint is missed by more than 1e-4");
   if (!(dynamics_error <= 1e-6)) fail("the dynamics are violated");
   if (!(limit_violation <= 1e-6)) {
@@ -758,7 +797,7 @@ int main(int argc, char** argv) {
   if (num_active == 0) fail("no obstacle constrains the motion");
 
   if (!FLAGS_plot_dir.empty()) {
-    WritePlots(FLAGS_plot_dir, dt, start, q, waypoints, cylinders);
+    WritePlots(FLAGS_plot_dir, dt, start, q, v, waypoints, cylinders);
   }
   return status;
 }
