@@ -36,11 +36,18 @@
 // positive multiplier), without which the obstacles would not matter. The
 // exit code is nonzero when any check fails or the solve does not converge.
 //
+// The default horizon, 1.5 s, is short enough for the base and shoulder
+// speed limits to bind over part of the motion; at 1.2 s the waypoints can
+// no longer be reached in time and the solver reports INFEASIBLE.
+//
 // With --plot_dir=D it writes the data tables and D/ur10_reach_path.png (the
 // end-effector and wrist paths with the cylinders, the waypoints and arm
-// snapshots) and D/ur10_reach_clearance.png (each clearance over time).
+// snapshots, in 3D and three projections), D/ur10_reach_clearance.png (each
+// clearance over time) and D/ur10_reach_velocity.png (each joint velocity
+// over time, as a fraction of its limit).
 //
-// Usage: ur10_reach [--num_intervals=60] [--plot_dir=docs/images]
+// Usage: ur10_reach [--num_intervals=60] [--horizon=1.5]
+//                   [--plot_dir=docs/images]
 
 #include <algorithm>
 #include <array>
@@ -79,15 +86,19 @@ using JointVector = Eigen::Matrix<double, kNumJoints, 1>;
 
 // [dh]
 // Standard DH parameters of the UR10 as published by Universal Robots
-// (metres, radians); θ_i is joint i.
+// (metres, radians); the joint angle θ_i is the fourth parameter of row i.
 struct DhRow {
   double d;
   double a;
   double alpha;
 };
 constexpr DhRow kUr10Dh[kNumJoints] = {
-    {0.1273, 0.0, M_PI / 2},   {0.0, -0.612, 0.0},       {0.0, -0.5723, 0.0},
-    {0.163941, 0.0, M_PI / 2}, {0.1157, 0.0, -M_PI / 2}, {0.0922, 0.0, 0.0},
+    {0.1273, 0.0, M_PI / 2},    // base
+    {0.0, -0.612, 0.0},         // shoulder
+    {0.0, -0.5723, 0.0},        // elbow
+    {0.163941, 0.0, M_PI / 2},  // wrist 1
+    {0.1157, 0.0, -M_PI / 2},   // wrist 2
+    {0.0922, 0.0, 0.0},         // wrist 3
 };
 
 // Origins of DH frames 1..6 in the base frame, for any scalar type (double,
@@ -413,6 +424,7 @@ void WritePlots(const std::string& dir, double dt,
                 const std::vector<JointVector>& q,
                 const std::vector<JointVector>& v,
                 const std::vector<Waypoint>& waypoints,
+                const std::vector<int>& waypoint_knots,
                 const std::array<Cylinder, kNumCylinders>& cylinders) {
   namespace ex = proxnlp::examples;
   const int num_knots = static_cast<int>(q.size());
@@ -431,10 +443,8 @@ void WritePlots(const std::string& dir, double dt,
     points.push_back({w.time, w.position.x(), w.position.y(), w.position.z()});
   }
   std::vector<int> snapshot_knots = {0};
-  for (const Waypoint& w : waypoints) {
-    snapshot_knots.push_back(
-        std::min(num_knots - 1, static_cast<int>(std::lround(w.time / dt))));
-  }
+  snapshot_knots.insert(snapshot_knots.end(), waypoint_knots.begin(),
+                        waypoint_knots.end());
   std::vector<std::vector<double>> clearance_rows;
   const auto clearances = AllClearances(q, cylinders);
   for (int k = 0; k < num_knots; ++k) {
@@ -740,7 +750,8 @@ int main(int argc, char** argv) {
     const std::vector<double> lambda = problem.GetMultipliers(keep_out[k]);
     for (int i = 0; i < kNumClearances; ++i) {
       min_clearance = std::min(min_clearance, clearances[k][i]);
-      if (clearances[k][i] < 1e-5 && lambda[i] > 1e-8) {
+      if (lambda.size() == kNumClearances && clearances[k][i] < 1e-5 &&
+          lambda[i] > 1e-8) {
         ++num_active;
         largest_multiplier = std::max(largest_multiplier, lambda[i]);
       }
@@ -797,7 +808,8 @@ int main(int argc, char** argv) {
   if (num_active == 0) fail("no obstacle constrains the motion");
 
   if (!FLAGS_plot_dir.empty()) {
-    WritePlots(FLAGS_plot_dir, dt, start, q, v, waypoints, cylinders);
+    WritePlots(FLAGS_plot_dir, dt, start, q, v, waypoints, waypoint_knots,
+               cylinders);
   }
   return status;
 }
