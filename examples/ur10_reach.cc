@@ -37,8 +37,8 @@
 // exit code is nonzero when any check fails or the solve does not converge.
 //
 // The default horizon, 1.5 s, is short enough for the base and shoulder
-// speed limits to bind over part of the motion; at 1.2 s the waypoints can
-// no longer be reached in time and the solver reports INFEASIBLE.
+// speed limits to bind over part of the motion (down to 1.35 s the problem
+// still solves; from 1.3 s down the solver reports INFEASIBLE).
 //
 // With --plot_dir=D it writes the data tables and D/ur10_reach_path.png (the
 // end-effector and wrist paths with the cylinders, the waypoints and arm
@@ -452,6 +452,12 @@ void WritePlots(const std::string& dir, double dt,
     row.insert(row.end(), clearances[k].begin(), clearances[k].end());
     clearance_rows.push_back(row);
   }
+  std::vector<std::vector<double>> joint_rows;
+  for (int k = 0; k < num_knots; ++k) {
+    joint_rows.push_back({k * dt});
+    joint_rows.back().insert(joint_rows.back().end(), q[k].data(),
+                             q[k].data() + kNumJoints);
+  }
   // Each velocity over its interval, as a fraction of its limit; the last
   // row repeats the last interval so that gnuplot's steps reach the end.
   std::vector<std::vector<double>> speed_rows;
@@ -483,6 +489,8 @@ void WritePlots(const std::string& dir, double dt,
       ex::WriteTable(dir + "/ur10_reach_clearance.dat",
                      "t wrist-A wrist-B wrist-bar ee-A ee-B ee-bar",
                      clearance_rows) &&
+      ex::WriteTable(dir + "/ur10_reach_joints.dat", "t q1 ... q6",
+                     joint_rows) &&
       ex::WriteTable(dir + "/ur10_reach_velocity.dat",
                      "t v1/vmax1 ... v6/vmax6", speed_rows);
   if (!ok) return;
