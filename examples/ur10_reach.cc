@@ -51,6 +51,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -77,6 +78,11 @@ DEFINE_string(plot_dir, "",
               "If set, write data tables and PNG plots into this directory.");
 DEFINE_bool(minimizer_progress, false, "Print one row per solver iteration.");
 DEFINE_int32(max_num_iterations, 500, "Newton iteration limit.");
+DEFINE_string(hessian, "exact",
+              "Hessian approximation: exact, gauss_newton or bfgs.");
+DEFINE_string(linear_solver, "auto",
+              "Linear solver: auto, dense_ldlt, sparse_ldlt or "
+              "sparse_cholesky.");
 
 namespace {
 
@@ -361,6 +367,13 @@ std::vector<std::array<double, kNumClearances>> AllClearances(
   return clearances;
 }
 
+// --- Command line ------------------------------------------------------------
+
+std::string Lowercase(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::tolower(c));
+  return text;
+}
+
 // --- Plots -------------------------------------------------------------------
 
 // Rows of the arm's polyline (base, then the origins of frames 1..6) for a
@@ -606,6 +619,34 @@ void WritePlots(const std::string& dir, double dt,
   // [plots]
 }
 
+bool ParseHessian(const std::string& name,
+                  proxnlp::HessianApproximation* hessian) {
+  using proxnlp::HessianApproximation;
+  for (HessianApproximation h :
+       {HessianApproximation::EXACT, HessianApproximation::GAUSS_NEWTON,
+        HessianApproximation::BFGS}) {
+    if (Lowercase(proxnlp::ToString(h)) == name) {
+      *hessian = h;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool ParseLinearSolver(const std::string& name,
+                       proxnlp::LinearSolverType* solver) {
+  using proxnlp::LinearSolverType;
+  for (LinearSolverType t :
+       {LinearSolverType::AUTO, LinearSolverType::DENSE_LDLT,
+        LinearSolverType::SPARSE_LDLT, LinearSolverType::SPARSE_CHOLESKY}) {
+    if (Lowercase(proxnlp::ToString(t)) == name) {
+      *solver = t;
+      return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -706,8 +747,17 @@ int main(int argc, char** argv) {
     return 1;
   }
 
+  proxnlp::HessianApproximation hessian;
+  proxnlp::LinearSolverType linear_solver;
+  if (!ParseHessian(FLAGS_hessian, &hessian) ||
+      !ParseLinearSolver(FLAGS_linear_solver, &linear_solver)) {
+    std::cerr << "Unknown --hessian or --linear_solver.\n";
+    return 2;
+  }
   // [solve]
   proxnlp::Solver::Options options;
+  options.hessian_approximation = hessian;
+  options.linear_solver_type = linear_solver;
   options.max_num_iterations = FLAGS_max_num_iterations;
   options.minimizer_progress_to_stdout = FLAGS_minimizer_progress;
   proxnlp::Solver::Summary summary;
