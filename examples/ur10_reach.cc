@@ -313,6 +313,36 @@ JointVector InverseKinematics(const Vector3d& target,
   return q;
 }
 
+// [start]
+// Start trajectory: the joint-space linear interpolation between the start
+// configuration and an IK solution of each waypoint, at its knot; the
+// velocities are the matching finite differences, so the start satisfies
+// the dynamics and (to IK accuracy) the waypoints, but not the obstacles.
+// Knots after the last waypoint repeat its configuration.
+void StartTrajectory(const std::vector<Waypoint>& waypoints,
+                     const std::vector<int>& waypoint_knots, int n, double dt,
+                     std::vector<JointVector>* q, std::vector<JointVector>* v) {
+  std::vector<int> knots = {0};
+  std::vector<JointVector> anchors = {StartConfiguration()};
+  for (size_t w = 0; w < waypoints.size(); ++w) {
+    anchors.push_back(InverseKinematics(waypoints[w].position, anchors.back()));
+    knots.push_back(waypoint_knots[w]);
+  }
+  q->resize(n + 1);
+  v->resize(n);
+  size_t segment = 0;
+  for (int k = 0; k <= n; ++k) {
+    while (segment + 2 < knots.size() && k > knots[segment + 1]) ++segment;
+    const int k0 = knots[segment];
+    const int k1 = knots[segment + 1];
+    const double s =
+        k1 > k0 ? std::clamp(double(k - k0) / (k1 - k0), 0.0, 1.0) : 1.0;
+    (*q)[k] = (1 - s) * anchors[segment] + s * anchors[segment + 1];
+  }
+  for (int k = 0; k < n; ++k) (*v)[k] = ((*q)[k + 1] - (*q)[k]) / dt;
+}
+// [start]
+
 // --- Independent checks ------------------------------------------------------
 
 // Frame origins again, as products of 4×4 homogeneous DH matrices in double:
@@ -365,6 +395,33 @@ std::vector<std::array<double, kNumClearances>> AllClearances(
     clearances.push_back(row);
   }
   return clearances;
+}
+
+// Per sphere–cylinder pair: the smallest clearance of the start trajectory
+// and of the solution over the variable knots, and the number of knots where
+// it is active.
+void PrintClearances(
+    const std::vector<std::array<double, kNumClearances>>& start_clearances,
+    const std::vector<std::array<double, kNumClearances>>& clearances,
+    const std::array<Cylinder, kNumCylinders>& cylinders) {
+  const int n = static_cast<int>(clearances.size()) - 1;
+  std::printf("%-13s %-7s %12s %12s %7s\n", "sphere", "cylinder", "start min",
+              "solution min", "active");
+  for (int s = 0; s < kNumSpheres; ++s) {
+    for (int o = 0; o < kNumCylinders; ++o) {
+      const int i = s * kNumCylinders + o;
+      double start_min = std::numeric_limits<double>::infinity();
+      double solution_min = start_min;
+      int active = 0;
+      for (int k = 1; k <= n; ++k) {
+        start_min = std::min(start_min, start_clearances[k][i]);
+        solution_min = std::min(solution_min, clearances[k][i]);
+        if (clearances[k][i] < 1e-5) ++active;
+      }
+      std::printf("%-13s %-7s %12.4f %12.2e %7d\n", kSpheres[s].name,
+                  cylinders[o].name, start_min, solution_min, active);
+    }
+  }
 }
 
 // --- Command line ------------------------------------------------------------
@@ -672,30 +729,9 @@ int main(int argc, char** argv) {
     waypoint_knots.push_back(k);
   }
 
-  // [start]
-  // Start trajectory: joint-space interpolation through IK solutions.
-  std::vector<JointVector> q(n + 1), v(n);
-  {
-    std::vector<int> knots = {0};
-    std::vector<JointVector> anchors = {StartConfiguration()};
-    for (size_t w = 0; w < waypoints.size(); ++w) {
-      anchors.push_back(
-          InverseKinematics(waypoints[w].position, anchors.back()));
-      knots.push_back(waypoint_knots[w]);
-    }
-    for (int k = 0; k <= n; ++k) {
-      size_t seg = 0;
-      while (seg + 2 < knots.size() && k > knots[seg + 1]) ++seg;
-      const int k0 = knots[seg];
-      const int k1 = knots[seg + 1];
-      const double s =
-          k1 > k0 ? std::clamp(double(k - k0) / (k1 - k0), 0.0, 1.0) : 1.0;
-      q[k] = (1 - s) * anchors[seg] + s * anchors[seg + 1];
-    }
-    for (int k = 0; k < n; ++k) v[k] = (q[k + 1] - q[k]) / dt;
-  }
+  std::vector<JointVector> q, v;
+  StartTrajectory(waypoints, waypoint_knots, n, dt, &q, &v);
   const std::vector<JointVector> start = q;
-  // [start]
 
   // [problem]
   ceres::Problem ceres_problem;
@@ -815,26 +851,8 @@ int main(int argc, char** argv) {
       }
     }
   }
-  // Per sphere–cylinder pair: the smallest clearance of the start trajectory
-  // and of the solution, and the number of knots where it is active.
   const auto start_clearances = AllClearances(start, cylinders);
-  std::printf("%-13s %-7s %12s %12s %7s\n", "sphere", "cylinder", "start min",
-              "solution min", "active");
-  for (int s = 0; s < kNumSpheres; ++s) {
-    for (int o = 0; o < kNumCylinders; ++o) {
-      const int i = s * kNumCylinders + o;
-      double start_min = std::numeric_limits<double>::infinity();
-      double solution_min = start_min;
-      int active = 0;
-      for (int k = 1; k <= n; ++k) {
-        start_min = std::min(start_min, start_clearances[k][i]);
-        solution_min = std::min(solution_min, clearances[k][i]);
-        if (clearances[k][i] < 1e-5) ++active;
-      }
-      std::printf("%-13s %-7s %12.4f %12.2e %7d\n", kSpheres[s].name,
-                  cylinders[o].name, start_min, solution_min, active);
-    }
-  }
+  PrintClearances(start_clearances, clearances, cylinders);
   double start_min_clearance = std::numeric_limits<double>::infinity();
   for (int k = 1; k <= n; ++k) {
     for (double c : start_clearances[k]) {
