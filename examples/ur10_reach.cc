@@ -69,8 +69,11 @@
 #include "proxnlp/proxnlp.h"
 
 DEFINE_int32(num_intervals, 60,
-             "Number of shooting intervals N over the horizon (a multiple of "
-             "3 puts the waypoints exactly at their times).");
+             "Number of shooting intervals N over the horizon. A multiple of "
+             "3 puts the waypoints exactly at their times; otherwise each is "
+             "moved to the nearest knot, which can leave a segment too short "
+             "for the speed limits (at the default horizon, N = 4, 5 and 7 "
+             "are infeasible).");
 DEFINE_double(horizon, 1.5,
               "Duration of the motion in seconds; the waypoints are reached "
               "at a third, two thirds and the end of it.");
