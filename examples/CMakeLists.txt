@@ -42,3 +42,13 @@ add_test(NAME example_double_pendulum COMMAND double_pendulum)
 add_executable(se2_barycenter se2_barycenter.cc)
 target_link_libraries(se2_barycenter PRIVATE proxnlp gflags)
 add_test(NAME example_se2_barycenter COMMAND se2_barycenter)
+
+# ur10_reach: a UR10-like arm reaching waypoints around cylinders (paper
+# fig. 3); ctest runs a coarse trajectory (the documented setting of
+# scripts/example-plots has 60 intervals).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ur10_reach.cc)
+  find_package(gflags REQUIRED)
+  add_executable(ur10_reach ur10_reach.cc)
+  target_link_libraries(ur10_reach PRIVATE proxnlp gflags)
+  add_test(NAME example_ur10_reach COMMAND ur10_reach --num_intervals=15)
+endif()
