@@ -26,3 +26,15 @@ if(TARGET pose_graph_sphere AND EXISTS ${PROXNLP_G2O_DIR}/sphere2500.g2o)
     COMMAND pose_graph_sphere --g2o=${PROXNLP_G2O_DIR}/sphere2500.g2o
             --max_poses=300)
 endif()
+
+# The legged-robot examples of the paper (issue 5): one file each, sharing the
+# forward kinematics of kinematic_tree.h; ctest runs each in its documented
+# setting (a few seconds), without plots.
+find_package(gflags REQUIRED)
+foreach(example humanoid_pose quadruped_contact)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${example}.cc)
+    add_executable(${example} ${example}.cc)
+    target_link_libraries(${example} PRIVATE proxnlp gflags)
+    add_test(NAME example_${example} COMMAND ${example})
+  endif()
+endforeach()
