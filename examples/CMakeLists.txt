@@ -38,3 +38,9 @@ foreach(example humanoid_pose quadruped_contact)
     add_test(NAME example_${example} COMMAND ${example})
   endif()
 endforeach()
+# On slippery ground (mu = 0.2) two friction cones are active at the solution
+# and the solve needs ~320 iterations (see docs/example_quadruped_contact.md).
+if(TARGET quadruped_contact)
+  add_test(NAME example_quadruped_contact_slippery
+    COMMAND quadruped_contact --friction=0.2 --max_num_iterations=1000)
+endif()

@@ -31,7 +31,7 @@
 //   J(q) = 0.1 ‖q ⊖ q₀‖²                                  (posture)
 //        + 2.5 ‖R_base(q) ⊖ R_base(q₀)‖²                  (pelvis upright)
 //        + 10 ‖p_lg(q) − p_rg(q) − d‖²,  d = (0, 0.03, 0)  (hands together)
-//        + 2 ‖(p_le,y(q), p_re,y(q)) − (2, −2)‖²            (elbows out)
+//        + 2 ‖(p_le,y(q), p_re,y(q)) − (y_e, −y_e)‖²        (elbows out)
 //        + ‖R_lg(q) ⊖ R₀‖² + ‖R_rg(q) ⊖ R₁‖²                (hand orientations)
 //
 // where R ⊖ R' = Log(R'ᵀR) (the rotation vector) and, on the pelvis, q ⊖ q₀
@@ -39,7 +39,7 @@
 // size, so the paper's numbers are kept, except the elbow target: the paper's
 // ±2 m is four times Talos's reach, and with it the elbow term (weight 2,
 // residual ≈ 1.5 m) dominates J and twists the whole body to push the elbows
-// out; it is scaled to ±0.5 m, the reach of an upper arm held out sideways
+// out; y_e is scaled to 0.5 m, the reach of an upper arm held out sideways
 // (shoulder at ±0.2, upper arm 0.3). R₀ = R₁ = RotY(π)
 // turns the grippers to point up with the palms facing each other.
 //
