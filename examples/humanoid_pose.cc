@@ -24,7 +24,7 @@
 // back, ...), as parameter bounds.
 //
 // Configuration q: the pelvis pose (SE3Manifold block of 7), then one block of
-// angles per limb (torso 2, legs 6 each, arms 7 each): 33 numbers, 32 degrees
+// angles per limb (torso 2, legs 6 each, arms 7 each): 35 numbers, 34 degrees
 // of freedom. With q₀ the starting posture (knees slightly bent, forearms
 // forward, both soles on the ground), the cost is the paper's
 //
