@@ -251,9 +251,8 @@ Configuration StartingPosture(const Humanoid& robot) {
   q.limbs[kLeftArm] = {0.0, 0.15, 0.0, -1.5, 0.0, 0.0, 0.0};
   q.limbs[kRightArm] = {0.0, -0.15, 0.0, -1.5, 0.0, 0.0, 0.0};
   const std::vector<const double*> blocks = q.Blocks();
-  const Transform<double> sole =
-      robot.tree.FramePose(robot.sole[1], PoseFromSe3Block(q.base),
-                           blocks.data());
+  const Transform<double> sole = robot.tree.FramePose(
+      robot.sole[1], PoseFromSe3Block(q.base), blocks.data());
   q.base[2] = -sole.translation.z();
   return q;
 }
@@ -275,15 +274,13 @@ double ResidualScale(double weight) { return std::sqrt(2.0 * weight); }
 // orientation 2.5 ‖Log(R₀ᵀR)‖². 9 residuals on the base block.
 class BaseCost {
  public:
-  explicit BaseCost(const double* base0)
-      : start_(PoseFromSe3Block(base0)) {}
+  explicit BaseCost(const double* base0) : start_(PoseFromSe3Block(base0)) {}
 
   template <typename T>
   bool operator()(const T* base, T* r) const {
     const Transform<T> pose = PoseFromSe3Block(base);
-    const Vector3<T> rotation_error =
-        RotationLog<T>(start_.rotation.transpose().template cast<T>() *
-                       pose.rotation);
+    const Vector3<T> rotation_error = RotationLog<T>(
+        start_.rotation.transpose().template cast<T>() * pose.rotation);
     const double posture = ResidualScale(kPostureWeight);
     const double orientation = ResidualScale(kBaseOrientationWeight);
     for (int i = 0; i < 3; ++i) {
@@ -307,11 +304,11 @@ class UpperBodyCost {
   template <typename T>
   bool operator()(const T* base, const T* torso, const T* left_arm,
                   const T* right_arm, T* r) const {
-    const T* blocks[kNumLimbs] = {torso, nullptr, nullptr, left_arm,
-                                  right_arm};
+    const T* blocks[kNumLimbs] = {torso, nullptr, nullptr, left_arm, right_arm};
     const Transform<T> pelvis = PoseFromSe3Block(base);
     const KinematicTree& tree = robot_->tree;
-    const Transform<T> left = tree.FramePose(robot_->gripper[0], pelvis, blocks);
+    const Transform<T> left =
+        tree.FramePose(robot_->gripper[0], pelvis, blocks);
     const Transform<T> right =
         tree.FramePose(robot_->gripper[1], pelvis, blocks);
     const T left_elbow_y =
@@ -355,8 +352,7 @@ class UpperBodyCost {
 // share one functor.
 class SoleConstraint {
  public:
-  SoleConstraint(const Humanoid* robot, int side,
-                 const Eigen::Matrix3d& target)
+  SoleConstraint(const Humanoid* robot, int side, const Eigen::Matrix3d& target)
       : robot_(robot), side_(side), target_transpose_(target.transpose()) {}
 
   int num_outputs() const { return side_ == 0 ? 6 : 3; }
@@ -375,8 +371,8 @@ class SoleConstraint {
     }
     c[1] = sole.translation.x();
     c[2] = sole.translation.y();
-    const Vector3<T> error = RotationLog<T>(
-        target_transpose_.template cast<T>() * sole.rotation);
+    const Vector3<T> error =
+        RotationLog<T>(target_transpose_.template cast<T>() * sole.rotation);
     for (int i = 0; i < 3; ++i) c[3 + i] = error[i];
     return true;
   }
@@ -428,19 +424,20 @@ struct CostTerms {
   double hand_orientations = 0.0;
 
   double Total() const {
-    double total = base_posture + base_orientation + gripper_distance +
-                   elbows + hand_orientations;
+    double total = base_posture + base_orientation + gripper_distance + elbows +
+                   hand_orientations;
     for (double limb : limb_posture) total += limb;
     return total;
   }
   void Print() const {
-    std::printf("J terms: posture base %.4f torso %.4f legs %.4f %.4f arms "
-                "%.4f %.4f; base orientation %.4f; grippers %.4f; elbows "
-                "%.4f; hands %.4f\n",
-                base_posture, limb_posture[kTorso], limb_posture[kLeftLeg],
-                limb_posture[kRightLeg], limb_posture[kLeftArm],
-                limb_posture[kRightArm], base_orientation, gripper_distance,
-                elbows, hand_orientations);
+    std::printf(
+        "J terms: posture base %.4f torso %.4f legs %.4f %.4f arms "
+        "%.4f %.4f; base orientation %.4f; grippers %.4f; elbows "
+        "%.4f; hands %.4f\n",
+        base_posture, limb_posture[kTorso], limb_posture[kLeftLeg],
+        limb_posture[kRightLeg], limb_posture[kLeftArm],
+        limb_posture[kRightArm], base_orientation, gripper_distance, elbows,
+        hand_orientations);
   }
 };
 
@@ -493,21 +490,24 @@ bool CheckSolution(const Humanoid& robot, const Configuration& q) {
   const std::vector<const double*> blocks = q.Blocks();
   const Transform<double> base = PoseFromSe3Block(q.base);
   const KinematicTree& tree = robot.tree;
-  const Transform<double> lf = tree.FramePose(robot.sole[0], base, blocks.data());
-  const Transform<double> rf = tree.FramePose(robot.sole[1], base, blocks.data());
-  const Transform<double> rg = tree.FramePose(robot.gripper[1], base, blocks.data());
+  const Transform<double> lf =
+      tree.FramePose(robot.sole[0], base, blocks.data());
+  const Transform<double> rf =
+      tree.FramePose(robot.sole[1], base, blocks.data());
+  const Transform<double> rg =
+      tree.FramePose(robot.gripper[1], base, blocks.data());
 
   // Right sole: on z = 0, its z axis vertical (angle to the world z axis).
-  const double right_tilt = std::atan2(
-      rf.rotation.col(2).head<2>().norm(), rf.rotation(2, 2));
+  const double right_tilt =
+      std::atan2(rf.rotation.col(2).head<2>().norm(), rf.rotation(2, 2));
   // Left sole: above 0.4, inside the xy box, at its target orientation.
   const double left_orientation_error =
       RotationAngle(robot.left_sole_target.transpose() * lf.rotation);
-  const double left_box_violation = std::max(
-      {kLeftFootBoxLower - lf.translation.x(),
-       lf.translation.x() - kLeftFootBoxUpper,
-       kLeftFootBoxLower - lf.translation.y(),
-       lf.translation.y() - kLeftFootBoxUpper, 0.0});
+  const double left_box_violation =
+      std::max({kLeftFootBoxLower - lf.translation.x(),
+                lf.translation.x() - kLeftFootBoxUpper,
+                kLeftFootBoxLower - lf.translation.y(),
+                lf.translation.y() - kLeftFootBoxUpper, 0.0});
   const double gripper_violation =
       std::max({rg.translation.y(), kRightGripperMinZ - rg.translation.z(),
                 rg.translation.z() - kRightGripperMaxZ, 0.0});
@@ -521,13 +521,14 @@ bool CheckSolution(const Humanoid& robot, const Configuration& q) {
   std::printf("right sole: p = (%.4f, %.4f, %.2e), tilt %.2e rad\n",
               rf.translation.x(), rf.translation.y(), rf.translation.z(),
               right_tilt);
-  std::printf("left sole:  p = (%.4f, %.4f, %.4f), orientation error %.2e "
-              "rad\n",
-              lf.translation.x(), lf.translation.y(), lf.translation.z(),
-              left_orientation_error);
+  std::printf(
+      "left sole:  p = (%.4f, %.4f, %.4f), orientation error %.2e "
+      "rad\n",
+      lf.translation.x(), lf.translation.y(), lf.translation.z(),
+      left_orientation_error);
   std::printf("pelvis: p = (%.4f, %.4f, %.4f), rotation angle %.4f rad\n",
-              base.translation.x(), base.translation.y(),
-              base.translation.z(), RotationAngle(base.rotation));
+              base.translation.x(), base.translation.y(), base.translation.z(),
+              RotationAngle(base.rotation));
   std::printf("right gripper: p = (%.4f, %.4f, %.4f)\n", rg.translation.x(),
               rg.translation.y(), rg.translation.z());
 
@@ -682,7 +683,8 @@ int main(int argc, char** argv) {
   problem.AddEqualityConstraintBlock(
       new SoleFunction(right_sole, right_sole->num_outputs()), q.base,
       q.limbs[kRightLeg].data());
-  auto* left_sole = new SoleConstraint(&robot, /*side=*/0, robot.left_sole_target);
+  auto* left_sole =
+      new SoleConstraint(&robot, /*side=*/0, robot.left_sole_target);
   problem.AddConstraintBlock(
       new SoleFunction(left_sole, left_sole->num_outputs()),
       new proxnlp::BoxSet(

@@ -44,15 +44,19 @@ using Matrix3 = Eigen::Matrix<T, 3, 3>;
 /// A rigid transform x ↦ R x + t.
 template <typename T>
 struct Transform {
+  /// R: the frame's axes in the parent (world) frame.
   Matrix3<T> rotation = Matrix3<T>::Identity();
+  /// t: the frame's origin in the parent (world) frame.
   Vector3<T> translation = Vector3<T>::Zero();
 
+  /// Composition: (this ∘ other)(x) = this(other(x)).
   Transform operator*(const Transform& other) const {
     Transform product;
     product.rotation = rotation * other.rotation;
     product.translation = rotation * other.translation + translation;
     return product;
   }
+  /// The image R x + t of a point.
   Vector3<T> operator*(const Vector3<T>& point) const {
     return rotation * point + translation;
   }
@@ -105,6 +109,7 @@ Matrix3<T> AxisRotation(const Eigen::Vector3d& axis, const T& angle) {
 
 /// One revolute joint and the link it moves.
 struct Joint {
+  /// For reading and debugging only.
   std::string name;
   /// Index of the parent joint; -1 for the base.
   int parent = -1;
@@ -114,26 +119,33 @@ struct Joint {
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
   /// The angle is blocks[block][index].
   int block = 0;
+  /// See block.
   int index = 0;
   /// Joint limits (radians), for the parameter bounds; infinite if none.
   double lower = -std::numeric_limits<double>::infinity();
   double upper = std::numeric_limits<double>::infinity();
   /// Mass (kg) and centre of mass (joint frame) of the link the joint moves.
   double mass = 0.0;
+  /// See mass.
   Eigen::Vector3d centre_of_mass = Eigen::Vector3d::Zero();
 };
 
 /// A frame fixed to a joint's link (a foot sole, a gripper, an elbow).
 struct Frame {
+  /// For reading and debugging only.
   std::string name;
+  /// The joint whose link carries the frame.
   int joint = -1;
+  /// Origin of the frame in the joint's frame.
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+  /// Axes of the frame in the joint's frame.
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
 };
 
 /// A tree of revolute joints on a free-flying base.
 class KinematicTree {
  public:
+  /// An empty tree: a base of the given mass and centre of mass (base frame).
   KinematicTree(double base_mass, const Eigen::Vector3d& base_centre_of_mass)
       : base_mass_(base_mass), base_centre_of_mass_(base_centre_of_mass) {}
 
@@ -148,7 +160,9 @@ class KinematicTree {
     return static_cast<int>(frames_.size()) - 1;
   }
 
+  /// The joints, parents before children.
   const std::vector<Joint>& joints() const { return joints_; }
+  /// The frames, in the order they were added.
   const std::vector<Frame>& frames() const { return frames_; }
 
   /// Base mass plus the mass of every link.
@@ -201,9 +215,8 @@ class KinematicTree {
     Vector3<T> moment = base * base_centre_of_mass_.template cast<T>();
     moment *= T(base_mass_);
     for (size_t j = 0; j < joints_.size(); ++j) {
-      moment +=
-          (poses[j] * joints_[j].centre_of_mass.template cast<T>()) *
-          T(joints_[j].mass);
+      moment += (poses[j] * joints_[j].centre_of_mass.template cast<T>()) *
+                T(joints_[j].mass);
     }
     return moment / T(TotalMass());
   }
@@ -248,6 +261,7 @@ class KinematicTree {
 /// hand (no autodiff instantiation for a residual this simple).
 class ScaledDifference final : public ceres::CostFunction {
  public:
+  /// r = scale (x − reference), with x a block of reference.size() numbers.
   ScaledDifference(std::vector<double> reference, double scale)
       : reference_(std::move(reference)), scale_(scale) {
     set_num_residuals(static_cast<int>(reference_.size()));
@@ -255,6 +269,7 @@ class ScaledDifference final : public ceres::CostFunction {
         static_cast<int>(reference_.size()));
   }
 
+  /// The residuals and, if asked for, the Jacobian scale · I (row-major).
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
     const int n = static_cast<int>(reference_.size());

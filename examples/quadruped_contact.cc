@@ -154,8 +154,8 @@ struct Quadruped {
 Quadruped MakeQuadruped() {
   Quadruped robot;
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    const double sx = leg < 2 ? 1.0 : -1.0;        // front, hind
-    const double sy = leg % 2 == 0 ? 1.0 : -1.0;   // left, right
+    const double sx = leg < 2 ? 1.0 : -1.0;       // front, hind
+    const double sy = leg % 2 == 0 ? 1.0 : -1.0;  // left, right
     auto add = [&](const char* name, int parent, Eigen::Vector3d origin,
                    Eigen::Vector3d axis, int index, double lower, double upper,
                    double mass, Eigen::Vector3d centre_of_mass) {
@@ -172,13 +172,13 @@ Quadruped MakeQuadruped() {
       joint.centre_of_mass = centre_of_mass;
       return robot.tree.AddJoint(joint);
     };
-    int j = add("HAA", -1, {sx * 0.1946, sy * 0.0875, 0},
-                Eigen::Vector3d::UnitX(), 0, -0.8, 0.8, 0.14,
-                {0, sy * 0.015, 0});
+    int j =
+        add("HAA", -1, {sx * 0.1946, sy * 0.0875, 0}, Eigen::Vector3d::UnitX(),
+            0, -0.8, 0.8, 0.14, {0, sy * 0.015, 0});
     j = add("HFE", j, {0, sy * 0.014, 0}, Eigen::Vector3d::UnitY(), 1, -2.0,
             2.0, 0.15, {0, sy * 0.02, -0.08});
-    j = add("KFE", j, {0, sy * 0.037, -0.16}, Eigen::Vector3d::UnitY(), 2,
-            -3.0, 0.0, 0.04, {0, sy * 0.008, -0.08});
+    j = add("KFE", j, {0, sy * 0.037, -0.16}, Eigen::Vector3d::UnitY(), 2, -3.0,
+            0.0, 0.04, {0, sy * 0.008, -0.08});
     Frame foot;
     foot.name = std::string(kLegNames[leg]) + "_foot";
     foot.joint = j;
@@ -225,8 +225,10 @@ class FootOnTerrain {
   bool operator()(const T* base, const T* angles, T* c) const {
     const T* blocks[kNumLegs] = {nullptr, nullptr, nullptr, nullptr};
     blocks[leg_] = angles;
-    const Vector3<T> p = robot_->tree.FramePose(
-        robot_->foot[leg_], PoseFromSe3Block(base), blocks).translation;
+    const Vector3<T> p =
+        robot_->tree
+            .FramePose(robot_->foot[leg_], PoseFromSe3Block(base), blocks)
+            .translation;
     c[0] = p.z() - Height(p.x(), p.y());
     return true;
   }
@@ -244,13 +246,14 @@ class FrictionCone {
   FrictionCone(const Quadruped* robot, int leg) : robot_(robot), leg_(leg) {}
 
   template <typename T>
-  bool operator()(const T* base, const T* angles, const T* force,
-                  T* c) const {
+  bool operator()(const T* base, const T* angles, const T* force, T* c) const {
     using std::sqrt;
     const T* blocks[kNumLegs] = {nullptr, nullptr, nullptr, nullptr};
     blocks[leg_] = angles;
-    const Vector3<T> p = robot_->tree.FramePose(
-        robot_->foot[leg_], PoseFromSe3Block(base), blocks).translation;
+    const Vector3<T> p =
+        robot_->tree
+            .FramePose(robot_->foot[leg_], PoseFromSe3Block(base), blocks)
+            .translation;
     T h_x, h_y;
     Height(p.x(), p.y(), &h_x, &h_y);
     Vector3<T> n(-h_x, -h_y, T(1.0));
@@ -308,8 +311,7 @@ class StaticBalance {
     T mean_foot_height(0.0);
     for (int leg = 0; leg < kNumLegs; ++leg) {
       const Frame& foot = tree.frames()[robot_->foot[leg]];
-      const Vector3<T> p =
-          poses[foot.joint] * foot.offset.template cast<T>();
+      const Vector3<T> p = poses[foot.joint] * foot.offset.template cast<T>();
       const Eigen::Map<const Vector3<T>> f(forces[leg]);
       moment += (p - com).cross(Vector3<T>(f));
       mean_foot_height += 0.25 * p.z();
@@ -353,19 +355,21 @@ bool CheckSolution(const Quadruped& robot, const State& s, double weight) {
     const Eigen::Vector3d n = Eigen::Vector3d(-h_x, -h_y, 1.0).normalized();
     const double normal = n.dot(f);
     const double tangential = (f - normal * n).norm();
-    std::printf("%s: foot (%.4f, %.4f, %.4f), h = %.4f, f = (%.3f, %.3f, "
-                "%.3f) N, |f_t|/f_n = %.3f (mu = %.2f)\n",
-                kLegNames[leg], p.x(), p.y(), p.z(), h, f.x(), f.y(), f.z(),
-                tangential / normal, FLAGS_friction);
+    std::printf(
+        "%s: foot (%.4f, %.4f, %.4f), h = %.4f, f = (%.3f, %.3f, "
+        "%.3f) N, |f_t|/f_n = %.3f (mu = %.2f)\n",
+        kLegNames[leg], p.x(), p.y(), p.z(), h, f.x(), f.y(), f.z(),
+        tangential / normal, FLAGS_friction);
     terrain = std::max(terrain, std::abs(p.z() - h));
     cone = std::max(cone, tangential - FLAGS_friction * normal);
     total_force += f;
     moment += (p - com).cross(f);
     mean_height += 0.25 * p.z();
   }
-  std::printf("CoM (%.4f, %.4f, %.4f), mean foot height %.4f; moment about "
-              "the CoM %.2e N m\n",
-              com.x(), com.y(), com.z(), mean_height, moment.norm());
+  std::printf(
+      "CoM (%.4f, %.4f, %.4f), mean foot height %.4f; moment about "
+      "the CoM %.2e N m\n",
+      com.x(), com.y(), com.z(), mean_height, moment.norm());
   double bounds = 0.0;
   for (const Joint& joint : robot.tree.joints()) {
     const double angle = s.legs[joint.block][joint.index];
@@ -442,8 +446,8 @@ void Plot(const std::string& dir, const Quadruped& robot, const State& start,
   }
   if (!WriteTable(dir + "/quadruped_contact_start.txt", "x1 y1 z1 x2 y2 z2",
                   segments(start)) ||
-      !WriteTable(dir + "/quadruped_contact_solution.txt",
-                  "x1 y1 z1 x2 y2 z2", segments(s)) ||
+      !WriteTable(dir + "/quadruped_contact_solution.txt", "x1 y1 z1 x2 y2 z2",
+                  segments(s)) ||
       !WriteTable(dir + "/quadruped_contact_forces.txt",
                   "x y z fx fy fz (scaled)", forces) ||
       !WriteTable(dir + "/quadruped_contact_com.txt", "x y z",
@@ -468,7 +472,8 @@ void Plot(const std::string& dir, const Quadruped& robot, const State& start,
                 right_y);
   const std::string script =
       "set terminal pngcairo size 900,600 font ',10'\n"
-      "set output 'quadruped_contact.png'\n" + h + "\n" + profiles +
+      "set output 'quadruped_contact.png'\n" +
+      h + "\n" + profiles +
       "set multiplot title 'quadruped on a heightmap: start (grey), solution "
       "(blue), contact forces (red, 1 cm/N), CoM (black)'\n"
       "set origin 0.0, 0.0\nset size 0.56, 0.95\n"
@@ -545,8 +550,9 @@ int main(int argc, char** argv) {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     // ‖θ_i − θ₀‖² and 0.1‖f_i‖² as ½‖r‖² with r = √2 (θ_i − θ₀), √0.2 f_i.
     objective.AddResidualBlock(
-        new ScaledDifference(std::vector<double>(kStandingPosture, kStandingPosture + kLegSize),
-                             std::sqrt(2.0)),
+        new ScaledDifference(
+            std::vector<double>(kStandingPosture, kStandingPosture + kLegSize),
+            std::sqrt(2.0)),
         nullptr, s.legs[leg]);
     objective.AddResidualBlock(
         new ScaledDifference({0.0, 0.0, 0.0}, std::sqrt(2.0 * kForceWeight)),
@@ -581,8 +587,7 @@ int main(int argc, char** argv) {
       new proxnlp::AutoDiffFunction<StaticBalance, 4, 7, kLegSize, kLegSize,
                                     kLegSize, kLegSize, 3, 3, 3, 3>(
           new StaticBalance(&robot)),
-      new proxnlp::BoxSet({0.0, 0.0, 0.0, 0.0},
-                          {0.0, 0.0, 0.0, kInfinity}),
+      new proxnlp::BoxSet({0.0, 0.0, 0.0, 0.0}, {0.0, 0.0, 0.0, kInfinity}),
       {s.base, s.legs[0], s.legs[1], s.legs[2], s.legs[3], s.forces[0],
        s.forces[1], s.forces[2], s.forces[3]});
   // [problem]
