@@ -621,6 +621,7 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
   StepInfo step;
   double previous_iteration_end = Now();
   int outer_iterations = 0;
+  double previous_cost = 0.0;
   for (int iteration = 0;; ++iteration) {
     UpdateShiftedConstraints();
     // A copy: line-search trials overwrite the evaluator's values.
@@ -660,6 +661,23 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
       for (IterationCallback* callback : options_.callbacks) (*callback)(row);
       break;
     }
+    // Ceres's rule, where it means the same: with no constraint row the
+    // cost is the merit. Only full steps count, since a step the line
+    // search cut short changes the cost little for another reason.
+    const double cost = evaluator_->cost();
+    if (m_ == 0 && options_.function_tolerance > 0.0 && iteration > 0 &&
+        step.step_size == 1.0 &&
+        std::abs(previous_cost - cost) <=
+            options_.function_tolerance * std::abs(previous_cost)) {
+      Terminate(TerminationType::CONVERGENCE,
+                "Function tolerance reached: |cost change| / |cost| = " +
+                    std::to_string(std::abs(previous_cost - cost) /
+                                   std::abs(previous_cost)) +
+                    " <= function_tolerance.");
+      for (IterationCallback* callback : options_.callbacks) (*callback)(row);
+      break;
+    }
+    previous_cost = cost;
     if (StopRequested(row, now)) break;
     if (m_ > 0) {
       Vector normal;

@@ -113,6 +113,8 @@ bool Solver::Options::IsValid(std::string* error) const {
   check.NonNegative("max_solver_time_in_seconds", max_solver_time_in_seconds);
   check.Positive("primal_tolerance", primal_tolerance);
   check.Positive("dual_tolerance", dual_tolerance);
+  check.NonNegative("function_tolerance", function_tolerance);
+  check.Finite("function_tolerance", function_tolerance);
 
   // Newton step.
   check.Require(IsKnown(hessian_approximation),

@@ -581,6 +581,54 @@ TEST(SolverTest, UnconstrainedCurveFitMatchesCeres) {
   EXPECT_NEAR(c, 0.1, 0.1);
 }
 
+TEST(SolverTest, FunctionToleranceStopsUnconstrainedSolvesLikeCeres) {
+  // Ceres's own rule and tolerance on the same problem: both stop on
+  // |Δcost| ≤ 1e-6 cost, so both final costs are within ~1e-6 of the
+  // tightly converged one, and proxnlp needs fewer iterations than with
+  // the dual tolerance alone.
+  double m_tight = 0.0, c_tight = 0.0;
+  ceres::Problem tight_problem;
+  BuildCurveFit(&m_tight, &c_tight, &tight_problem);
+  Problem tight(&tight_problem);
+  Solver::Summary tight_summary;
+  Solve(TightOptions(), &tight, &tight_summary);
+  ASSERT_EQ(tight_summary.termination_type, TerminationType::CONVERGENCE);
+
+  double m = 0.0, c = 0.0;
+  ceres::Problem borrowed;
+  BuildCurveFit(&m, &c, &borrowed);
+  Problem problem(&borrowed);
+  Solver::Options options = TightOptions();
+  options.function_tolerance = 1e-6;
+  Solver::Summary summary;
+  Solve(options, &problem, &summary);
+  ASSERT_EQ(summary.termination_type, TerminationType::CONVERGENCE)
+      << summary.FullReport();
+  EXPECT_THAT(summary.message, HasSubstr("Function tolerance"));
+  EXPECT_LT(summary.num_iterations, tight_summary.num_iterations);
+  EXPECT_NEAR(summary.final_cost, tight_summary.final_cost,
+              1e-6 * tight_summary.final_cost);
+  EXPECT_GT(summary.dual_infeasibility, TightOptions().dual_tolerance);
+}
+
+TEST(SolverTest, FunctionToleranceIsIgnoredWithConstraintRows) {
+  // With a parameter bound the problem has a constraint row: only the KKT
+  // test may end the solve.
+  double m = 0.0, c = 0.0;
+  ceres::Problem borrowed;
+  BuildCurveFit(&m, &c, &borrowed);
+  borrowed.SetParameterUpperBound(&m, 0, 10.0);
+  Problem problem(&borrowed);
+  Solver::Options options = TightOptions();
+  options.function_tolerance = 1e-2;
+  Solver::Summary summary;
+  Solve(options, &problem, &summary);
+  ASSERT_EQ(summary.termination_type, TerminationType::CONVERGENCE)
+      << summary.FullReport();
+  EXPECT_THAT(summary.message, ::testing::Not(HasSubstr("Function")));
+  EXPECT_LE(summary.dual_infeasibility, options.dual_tolerance);
+}
+
 // --- Poses with quaternion blocks and equality constraints -------------------
 
 // Relative-pose error between poses a and b (positions p, unit quaternions q

@@ -80,6 +80,9 @@ DEFINE_int32(repetitions, 1,
              "shared machine.");
 DEFINE_double(ceres_function_tolerance, 1e-6,
               "Ceres function_tolerance (Ceres's default is 1e-6).");
+DEFINE_double(proxnlp_function_tolerance, 1e-6,
+              "proxnlp function_tolerance: on the unconstrained problems the "
+              "same stopping rule as Ceres's (0 disables it).");
 DEFINE_bool(progress, false, "Print the solvers' per-iteration output.");
 DEFINE_bool(skip_ceres, false, "Constrained mode: skip the Ceres reference.");
 DEFINE_bool(skip_ipopt, false, "Constrained mode: skip IPOPT.");
@@ -147,6 +150,7 @@ Solver::Options ProxnlpOptions() {
   options.num_threads = FLAGS_num_threads;
   options.primal_tolerance = FLAGS_primal_tolerance;
   options.dual_tolerance = FLAGS_dual_tolerance;
+  options.function_tolerance = FLAGS_proxnlp_function_tolerance;
   options.minimizer_progress_to_stdout = FLAGS_progress;
   return options;
 }

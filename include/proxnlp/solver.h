@@ -33,6 +33,14 @@ struct Solver {
     /// space) is at most this, and the primal quantities are at most
     /// primal_tolerance.
     double dual_tolerance = 1e-6;
+    /// Ceres's function tolerance, for problems without any constraint row
+    /// (no constraint blocks and no parameter bounds): converged when a full
+    /// Newton step changes the cost by at most this fraction of it,
+    /// |ΔF| ≤ function_tolerance · |F|, as ceres::Solve decides. 0 (the
+    /// default) disables it: then only the dual tolerance ends the solve.
+    /// Ignored when the problem has constraint rows, where a stalled
+    /// objective does not imply a KKT point.
+    double function_tolerance = 0.0;
 
     // --- Newton step -------------------------------------------------------
 
