@@ -47,8 +47,9 @@
 //
 // The friction cones are taken about the terrain normal n_i = (−h_x, −h_y, 1)
 // / ‖·‖ at each foot (a foot on a slope pushes along the slope's normal, not
-// the vertical), with μ = 0.7: with the tangent basis t₁ ∝ (1, 0, h_x),
-// t₂ = n × t₁, the constraint output is (μ n·f, t₁·f, t₂·f), which lies in
+// the vertical), with μ = 0.5 by default (--friction): with the tangent
+// basis t₁ ∝ (1, 0, h_x), t₂ = n × t₁, the constraint output is
+// (μ n·f, t₁·f, t₂·f), which lies in
 // the standard second-order cone ‖(c₁, c₂)‖ ≤ c₀ (SecondOrderConeSet) exactly
 // when ‖f_t‖ ≤ μ f_n.
 //
