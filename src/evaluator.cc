@@ -1,5 +1,6 @@
 #include "evaluator.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -47,35 +48,51 @@ double Seconds() {
 
 }  // namespace
 
-// Per-block scratch space, written only by the thread evaluating the block.
-struct Evaluator::Workspace {
-  // One entry of the block's Hessian contribution: the tangent block of
-  // parameters (p, q), p's variable being the larger index.
-  struct Pair {
-    int block_id;
-    int p;
-    int q;
-    int offset;  // into pair_values, rows = tangent(p), cols = tangent(q)
-  };
-
-  std::vector<const double*> parameter_pointers;
-  std::vector<double> values;
-  std::vector<double> uncorrected_values;
-  std::vector<double> ambient_jacobian;
-  std::vector<double*> jacobian_pointers;  // null for constant parameters
-  std::vector<int> ambient_offsets;  // per parameter, into ambient_jacobian
-  std::vector<double> tangent_jacobian;
-  std::vector<int> tangent_offsets;          // per parameter; -1 for constants
-  std::vector<int> ambient_hessian_offsets;  // per parameter
-  int ambient_total = 0;
-  std::vector<double> ambient_hessian;
-  std::vector<double> weights;
-  std::vector<Pair> pairs;
-  std::vector<double> pair_values;
-  std::vector<int> jacobian_block_ids;  // constraint rows: per parameter
+// What the assembly needs of a block's last evaluation, and where its
+// entries live in the evaluator's flat arrays.
+struct Evaluator::BlockState {
+  int values_offset = 0;      // into values_, num_rows entries
+  int parameters_begin = 0;   // into parameter_jacobian_offsets_
+  int pairs_begin = 0;        // into pairs_
+  int pairs_end = 0;
+  int pair_values_offset = -1;  // into pair_values_ (second-order only)
   bool use_second_order = false;
   double cost = 0.0;
 };
+
+// One entry of a block's Hessian contribution: the tangent block of
+// parameters (p, q), p's variable being the larger index.
+struct Evaluator::Pair {
+  int block_id;
+  int p;
+  int q;
+  int offset;  // into the block's pair values, tangent(p) × tangent(q)
+};
+
+// Space a block needs only while it is evaluated or assembled, shared by
+// the blocks of one chunk (see EvaluateBlocks) and grown as they need.
+struct Evaluator::Scratch {
+  std::vector<const double*> parameter_pointers;
+  std::vector<double*> jacobian_pointers;
+  // Ambient Jacobians of the parameters on manifolds (Euclidean ones are
+  // written straight into the tangent Jacobian they equal).
+  std::vector<double> ambient_jacobian;
+  std::vector<double> uncorrected_values;
+  std::vector<double> ambient_hessian;
+  std::vector<int> ambient_hessian_offsets;
+  std::vector<double> weights;
+  // One Gauss–Newton Hessian block during the assembly.
+  std::vector<double> pair;
+};
+
+namespace {
+
+template <typename T>
+void GrowTo(std::vector<T>* v, size_t size) {
+  if (v->size() < size) v->resize(size);
+}
+
+}  // namespace
 
 Evaluator::Evaluator(const Program& program, const EvaluatorOptions& options)
     : program_(program),
@@ -88,13 +105,16 @@ Evaluator::Evaluator(const Program& program, const EvaluatorOptions& options)
   for (const FunctionBlock& b : program.constraint_blocks)
     blocks_.push_back(&b);
   for (const FunctionBlock& b : program.objective_terms) blocks_.push_back(&b);
-  workspaces_.resize(blocks_.size());
+  states_.resize(blocks_.size());
   block_ok_.resize(blocks_.size());
-  plus_jacobians_.resize(program.variables.size());
+  plus_jacobian_offsets_.resize(program.variables.size());
+  int plus_size = 0;
   for (size_t v = 0; v < program.variables.size(); ++v) {
-    plus_jacobians_[v].resize(program.variables[v].ambient_size *
-                              program.variables[v].tangent_size);
+    plus_jacobian_offsets_[v] = plus_size;
+    plus_size +=
+        program.variables[v].ambient_size * program.variables[v].tangent_size;
   }
+  plus_jacobians_.resize(plus_size);
 
   const int num_variables = static_cast<int>(program.variables.size());
   const bool exact =
@@ -108,47 +128,36 @@ Evaluator::Evaluator(const Program& program, const EvaluatorOptions& options)
     }
   }
 
+  int num_values = 0, num_jacobian_values = 0, num_pair_values = 0;
   for (size_t i = 0; i < blocks_.size(); ++i) {
     const FunctionBlock& block = *blocks_[i];
-    Workspace& w = workspaces_[i];
+    BlockState& state = states_[i];
     const int num_parameters = static_cast<int>(block.parameters.size());
-    w.parameter_pointers.resize(num_parameters);
-    w.values.resize(block.num_rows);
-    w.jacobian_pointers.assign(num_parameters, nullptr);
-    w.ambient_offsets.assign(num_parameters, 0);
-    w.tangent_offsets.assign(num_parameters, -1);
-    w.ambient_hessian_offsets.assign(num_parameters, 0);
-    int ambient = 0, tangent = 0, ambient_total = 0;
+    state.values_offset = num_values;
+    num_values += block.num_rows;
+    state.parameters_begin =
+        static_cast<int>(parameter_jacobian_offsets_.size());
+    const bool is_constraint = block.kind == FunctionKind::kConstraint ||
+                               block.kind == FunctionKind::kBound;
+    const int row_block =
+        is_constraint
+            ? static_cast<int>(&block - program.constraint_blocks.data())
+            : -1;
     for (int p = 0; p < num_parameters; ++p) {
-      const FunctionParameter& parameter = block.parameters[p];
-      w.ambient_hessian_offsets[p] = ambient_total;
-      ambient_total += parameter.size;
-      if (parameter.variable < 0) continue;
-      w.ambient_offsets[p] = ambient;
-      ambient += block.num_rows * parameter.size;
-      w.tangent_offsets[p] = tangent;
-      tangent +=
-          block.num_rows * program.variables[parameter.variable].tangent_size;
-    }
-    w.ambient_total = ambient_total;
-    w.ambient_jacobian.resize(ambient);
-    w.tangent_jacobian.resize(tangent);
-    for (int p = 0; p < num_parameters; ++p) {
-      if (block.parameters[p].variable >= 0) {
-        w.jacobian_pointers[p] =
-            w.ambient_jacobian.data() + w.ambient_offsets[p];
+      const int v = block.parameters[p].variable;
+      parameter_jacobian_offsets_.push_back(v < 0 ? -1 : num_jacobian_values);
+      jacobian_block_ids_.push_back(
+          is_constraint && v >= 0 ? jacobian_pattern_.AddBlock(row_block, v)
+                                  : -1);
+      if (v >= 0) {
+        num_jacobian_values +=
+            block.num_rows * program.variables[v].tangent_size;
       }
     }
-    if (block.kind == FunctionKind::kResidual) {
-      w.uncorrected_values.resize(block.num_rows);
-    }
-    w.use_second_order = exact && block.second_order != nullptr;
-    if (w.use_second_order) {
-      w.ambient_hessian.resize(ambient_total * ambient_total);
-      w.weights.resize(block.num_rows);
-    }
+    state.use_second_order = exact && block.second_order != nullptr;
+    state.pairs_begin = static_cast<int>(pairs_.size());
     const bool gauss_newton_part = block.kind == FunctionKind::kResidual;
-    if (!quasi_newton && (gauss_newton_part || w.use_second_order)) {
+    if (!quasi_newton && (gauss_newton_part || state.use_second_order)) {
       int offset = 0;
       for (int p = 0; p < num_parameters; ++p) {
         const int vp = block.parameters[p].variable;
@@ -156,26 +165,21 @@ Evaluator::Evaluator(const Program& program, const EvaluatorOptions& options)
         for (int q = 0; q < num_parameters; ++q) {
           const int vq = block.parameters[q].variable;
           if (vq < 0 || vq > vp) continue;
-          w.pairs.push_back({hessian_pattern_.AddBlock(vp, vq), p, q, offset});
+          pairs_.push_back({hessian_pattern_.AddBlock(vp, vq), p, q, offset});
           offset += program.variables[vp].tangent_size *
                     program.variables[vq].tangent_size;
         }
       }
-      w.pair_values.resize(offset);
-    }
-    if (block.kind == FunctionKind::kConstraint ||
-        block.kind == FunctionKind::kBound) {
-      const int row_block =
-          static_cast<int>(&block - program.constraint_blocks.data());
-      w.jacobian_block_ids.assign(num_parameters, -1);
-      for (int p = 0; p < num_parameters; ++p) {
-        if (block.parameters[p].variable >= 0) {
-          w.jacobian_block_ids[p] = jacobian_pattern_.AddBlock(
-              row_block, block.parameters[p].variable);
-        }
+      if (state.use_second_order) {
+        state.pair_values_offset = num_pair_values;
+        num_pair_values += offset;
       }
     }
+    state.pairs_end = static_cast<int>(pairs_.size());
   }
+  values_.resize(num_values);
+  jacobians_.resize(num_jacobian_values);
+  pair_values_.resize(num_pair_values);
   hessian_pattern_.Finalize(&hessian_);
   jacobian_pattern_.Finalize(&jacobian_);
   for (int v = 0; v < num_variables; ++v) {
@@ -191,76 +195,115 @@ Evaluator::Evaluator(const Program& program, const EvaluatorOptions& options)
 Evaluator::~Evaluator() = default;
 
 bool Evaluator::EvaluateBlock(int index, const double* x, bool derivatives,
-                              const Vector* multipliers) {
+                              const Vector* multipliers, Scratch* scratch) {
   const FunctionBlock& block = *blocks_[index];
-  Workspace& w = workspaces_[index];
+  BlockState& state = states_[index];
   const int rows = block.num_rows;
   const int num_parameters = static_cast<int>(block.parameters.size());
+  const int* jacobian_offsets =
+      parameter_jacobian_offsets_.data() + state.parameters_begin;
+  double* values = values_.data() + state.values_offset;
+  double* jacobians = jacobians_.data();
+  GrowTo(&scratch->parameter_pointers, num_parameters);
+  GrowTo(&scratch->jacobian_pointers, num_parameters);
+  int ambient_on_manifolds = 0;
+  int ambient_total = 0;
   for (int p = 0; p < num_parameters; ++p) {
     const FunctionParameter& parameter = block.parameters[p];
-    w.parameter_pointers[p] =
-        parameter.variable >= 0
-            ? x + program_.variables[parameter.variable].ambient_offset
-            : parameter.constant_values;
+    ambient_total += parameter.size;
+    if (parameter.variable >= 0) {
+      scratch->parameter_pointers[p] =
+          x + program_.variables[parameter.variable].ambient_offset;
+      if (program_.variables[parameter.variable].manifold != nullptr) {
+        ambient_on_manifolds += rows * parameter.size;
+      }
+    } else {
+      scratch->parameter_pointers[p] = parameter.constant_values;
+    }
   }
 
   if (block.kind == FunctionKind::kBound) {
     const VariableBlock& variable =
         program_.variables[block.parameters[0].variable];
-    const double* values = w.parameter_pointers[0];
+    const double* parameter_values = scratch->parameter_pointers[0];
     for (int r = 0; r < rows; ++r) {
-      w.values[r] = values[block.bounded_coordinates[r]];
+      values[r] = parameter_values[block.bounded_coordinates[r]];
     }
     if (derivatives) {
       const int t = variable.tangent_size;
-      const double* plus = plus_jacobians_[block.parameters[0].variable].data();
+      const double* plus = plus_jacobian(block.parameters[0].variable);
+      double* tangent = jacobians + jacobian_offsets[0];
       for (int r = 0; r < rows; ++r) {
         std::copy(plus + block.bounded_coordinates[r] * t,
                   plus + (block.bounded_coordinates[r] + 1) * t,
-                  w.tangent_jacobian.data() + r * t);
+                  tangent + r * t);
       }
     }
     return true;
   }
 
+  if (derivatives) {
+    // A Euclidean parameter's ambient Jacobian is its tangent Jacobian.
+    GrowTo(&scratch->ambient_jacobian, ambient_on_manifolds);
+    int ambient = 0;
+    for (int p = 0; p < num_parameters; ++p) {
+      const int v = block.parameters[p].variable;
+      if (v < 0) {
+        scratch->jacobian_pointers[p] = nullptr;
+      } else if (program_.variables[v].manifold == nullptr) {
+        scratch->jacobian_pointers[p] = jacobians + jacobian_offsets[p];
+      } else {
+        scratch->jacobian_pointers[p] =
+            scratch->ambient_jacobian.data() + ambient;
+        ambient += rows * block.parameters[p].size;
+      }
+    }
+  }
   if (!block.function->Evaluate(
-          w.parameter_pointers.data(), w.values.data(),
-          derivatives ? w.jacobian_pointers.data() : nullptr)) {
+          scratch->parameter_pointers.data(), values,
+          derivatives ? scratch->jacobian_pointers.data() : nullptr)) {
     return false;
   }
-  if (!AllFinite(w.values.data(), rows)) return false;
+  if (!AllFinite(values, rows)) return false;
   if (derivatives) {
-    if (!AllFinite(w.ambient_jacobian.data(),
-                   static_cast<int>(w.ambient_jacobian.size()))) {
-      return false;
+    for (int p = 0; p < num_parameters; ++p) {
+      if (block.parameters[p].variable < 0) continue;
+      if (!AllFinite(scratch->jacobian_pointers[p],
+                     rows * block.parameters[p].size)) {
+        return false;
+      }
     }
     for (int p = 0; p < num_parameters; ++p) {
       const int v = block.parameters[p].variable;
       if (v < 0) continue;
       const VariableBlock& variable = program_.variables[v];
-      ConstMatrixRef ambient(w.jacobian_pointers[p], rows,
+      if (variable.manifold == nullptr) continue;
+      ConstMatrixRef ambient(scratch->jacobian_pointers[p], rows,
                              variable.ambient_size);
-      MatrixRef tangent(w.tangent_jacobian.data() + w.tangent_offsets[p], rows,
+      MatrixRef tangent(jacobians + jacobian_offsets[p], rows,
                         variable.tangent_size);
-      if (variable.manifold == nullptr) {
-        tangent = ambient;
-      } else {
-        tangent.noalias() = ambient * ConstMatrixRef(plus_jacobians_[v].data(),
-                                                     variable.ambient_size,
-                                                     variable.tangent_size);
-      }
+      tangent.noalias() =
+          ambient * ConstMatrixRef(plus_jacobian(v), variable.ambient_size,
+                                   variable.tangent_size);
     }
   }
 
+  double* weights = nullptr;
+  if (state.use_second_order) {
+    GrowTo(&scratch->weights, rows);
+    weights = scratch->weights.data();
+  }
   if (block.kind == FunctionKind::kResidual) {
-    ConstMatrixRef r(w.values.data(), rows, 1);
+    ConstMatrixRef r(values, rows, 1);
     const double squared_norm = r.squaredNorm();
     double rho[3] = {squared_norm, 1.0, 0.0};
     if (block.loss != nullptr) block.loss->Evaluate(squared_norm, rho);
-    w.cost = 0.5 * rho[0];
-    if (!std::isfinite(w.cost)) return false;
+    state.cost = 0.5 * rho[0];
+    if (!std::isfinite(state.cost)) return false;
     if (derivatives) {
-      std::copy(w.values.begin(), w.values.end(), w.uncorrected_values.begin());
+      GrowTo(&scratch->uncorrected_values, rows);
+      double* uncorrected = scratch->uncorrected_values.data();
+      std::copy(values, values + rows, uncorrected);
       // The loss correction of Triggs et al. ("Bundle adjustment — a modern
       // synthesis", §4.3), as Ceres applies it: scaled residual r̃ and
       // Jacobian J̃ with J̃ᵀr̃ = ρ'Jᵀr and J̃ᵀJ̃ ≈ ∇²(½ρ).
@@ -277,90 +320,105 @@ bool Evaluator::EvaluateBlock(int index, const double* x, bool derivatives,
         for (int p = 0; p < num_parameters; ++p) {
           const int v = block.parameters[p].variable;
           if (v < 0) continue;
-          MatrixRef jacobian(w.tangent_jacobian.data() + w.tangent_offsets[p],
-                             rows, program_.variables[v].tangent_size);
+          MatrixRef jacobian(jacobians + jacobian_offsets[p], rows,
+                             program_.variables[v].tangent_size);
           if (alpha_sq_norm != 0.0) {
             const Eigen::RowVectorXd rtj =
-                ConstMatrixRef(w.uncorrected_values.data(), rows, 1)
-                    .transpose() *
-                jacobian;
-            jacobian -= alpha_sq_norm *
-                        ConstMatrixRef(w.uncorrected_values.data(), rows, 1) *
-                        rtj;
+                ConstMatrixRef(uncorrected, rows, 1).transpose() * jacobian;
+            jacobian -=
+                alpha_sq_norm * ConstMatrixRef(uncorrected, rows, 1) * rtj;
           }
           jacobian *= sqrt_rho1;
         }
-        for (int k = 0; k < rows; ++k) w.values[k] *= residual_scaling;
+        for (int k = 0; k < rows; ++k) values[k] *= residual_scaling;
       }
-      if (w.use_second_order) {
-        for (int k = 0; k < rows; ++k) {
-          w.weights[k] = rho[1] * w.uncorrected_values[k];
-        }
+      if (state.use_second_order) {
+        for (int k = 0; k < rows; ++k) weights[k] = rho[1] * uncorrected[k];
       }
     }
   } else if (block.kind == FunctionKind::kObjectiveTerm) {
-    w.cost = w.values[0];
-    if (w.use_second_order) w.weights[0] = 1.0;
-  } else if (w.use_second_order && derivatives) {
+    state.cost = values[0];
+    if (state.use_second_order) weights[0] = 1.0;
+  } else if (state.use_second_order && derivatives) {
     for (int k = 0; k < rows; ++k) {
-      w.weights[k] = (*multipliers)[block.row_offset + k];
+      weights[k] = (*multipliers)[block.row_offset + k];
     }
   }
 
-  if (!derivatives || w.pairs.empty()) return true;
-  std::fill(w.pair_values.begin(), w.pair_values.end(), 0.0);
-  for (const Workspace::Pair& pair : w.pairs) {
+  // Gauss–Newton blocks are formed during the assembly; blocks with
+  // second-order terms here, where their parameters are at hand.
+  if (!derivatives || !state.use_second_order ||
+      state.pairs_begin == state.pairs_end) {
+    return true;
+  }
+  double* pair_values = pair_values_.data() + state.pair_values_offset;
+  const Pair* pairs_begin = pairs_.data() + state.pairs_begin;
+  const Pair* pairs_end = pairs_.data() + state.pairs_end;
+  {
+    const Pair& last = *(pairs_end - 1);
+    const int size =
+        last.offset +
+        program_.variables[block.parameters[last.p].variable].tangent_size *
+            program_.variables[block.parameters[last.q].variable].tangent_size;
+    std::fill(pair_values, pair_values + size, 0.0);
+  }
+  for (const Pair* pair = pairs_begin; pair != pairs_end; ++pair) {
     const int tp =
-        program_.variables[block.parameters[pair.p].variable].tangent_size;
+        program_.variables[block.parameters[pair->p].variable].tangent_size;
     const int tq =
-        program_.variables[block.parameters[pair.q].variable].tangent_size;
-    MatrixRef out(w.pair_values.data() + pair.offset, tp, tq);
+        program_.variables[block.parameters[pair->q].variable].tangent_size;
+    MatrixRef out(pair_values + pair->offset, tp, tq);
     if (block.kind == FunctionKind::kResidual) {
-      ConstMatrixRef jp(w.tangent_jacobian.data() + w.tangent_offsets[pair.p],
-                        rows, tp);
-      ConstMatrixRef jq(w.tangent_jacobian.data() + w.tangent_offsets[pair.q],
-                        rows, tq);
+      ConstMatrixRef jp(jacobians + jacobian_offsets[pair->p], rows, tp);
+      ConstMatrixRef jq(jacobians + jacobian_offsets[pair->q], rows, tq);
       out.noalias() += jp.transpose() * jq;
     }
   }
-  if (w.use_second_order) {
-    bool any_weight = false;
-    for (double weight : w.weights) any_weight |= (weight != 0.0);
-    if (!any_weight) return true;
-    if (!block.second_order->EvaluateWeightedHessian(
-            w.parameter_pointers.data(), w.weights.data(),
-            w.ambient_hessian.data())) {
-      return false;
-    }
-    if (!AllFinite(w.ambient_hessian.data(),
-                   static_cast<int>(w.ambient_hessian.size()))) {
-      return false;
-    }
-    ConstMatrixRef hessian(w.ambient_hessian.data(), w.ambient_total,
-                           w.ambient_total);
-    for (const Workspace::Pair& pair : w.pairs) {
-      const VariableBlock& vp =
-          program_.variables[block.parameters[pair.p].variable];
-      const VariableBlock& vq =
-          program_.variables[block.parameters[pair.q].variable];
-      MatrixRef out(w.pair_values.data() + pair.offset, vp.tangent_size,
-                    vq.tangent_size);
-      const auto h = hessian.block(w.ambient_hessian_offsets[pair.p],
-                                   w.ambient_hessian_offsets[pair.q],
-                                   vp.ambient_size, vq.ambient_size);
-      // Second-order terms of the retractions are left out: they vanish at
-      // a stationary point and Ceres's manifolds are second-order accurate.
-      if (vp.manifold == nullptr && vq.manifold == nullptr) {
-        out += h;
-      } else {
-        const ConstMatrixRef pp(
-            plus_jacobians_[block.parameters[pair.p].variable].data(),
-            vp.ambient_size, vp.tangent_size);
-        const ConstMatrixRef pq(
-            plus_jacobians_[block.parameters[pair.q].variable].data(),
-            vq.ambient_size, vq.tangent_size);
-        out.noalias() += pp.transpose() * h * pq;
-      }
+  bool any_weight = false;
+  for (int k = 0; k < rows; ++k) any_weight |= (weights[k] != 0.0);
+  if (!any_weight) return true;
+  GrowTo(&scratch->ambient_hessian, ambient_total * ambient_total);
+  if (!block.second_order->EvaluateWeightedHessian(
+          scratch->parameter_pointers.data(), weights,
+          scratch->ambient_hessian.data())) {
+    return false;
+  }
+  if (!AllFinite(scratch->ambient_hessian.data(),
+                 ambient_total * ambient_total)) {
+    return false;
+  }
+  // Offsets of the parameters in the ambient Hessian.
+  GrowTo(&scratch->ambient_hessian_offsets, num_parameters);
+  std::vector<int>& ambient_hessian_offsets = scratch->ambient_hessian_offsets;
+  ambient_hessian_offsets[0] = 0;
+  for (int p = 1; p < num_parameters; ++p) {
+    ambient_hessian_offsets[p] =
+        ambient_hessian_offsets[p - 1] + block.parameters[p - 1].size;
+  }
+  ConstMatrixRef hessian(scratch->ambient_hessian.data(), ambient_total,
+                         ambient_total);
+  for (const Pair* pair = pairs_begin; pair != pairs_end; ++pair) {
+    const VariableBlock& vp =
+        program_.variables[block.parameters[pair->p].variable];
+    const VariableBlock& vq =
+        program_.variables[block.parameters[pair->q].variable];
+    MatrixRef out(pair_values + pair->offset, vp.tangent_size,
+                  vq.tangent_size);
+    const auto h = hessian.block(ambient_hessian_offsets[pair->p],
+                                 ambient_hessian_offsets[pair->q],
+                                 vp.ambient_size, vq.ambient_size);
+    // Second-order terms of the retractions are left out: they vanish at
+    // a stationary point and Ceres's manifolds are second-order accurate.
+    if (vp.manifold == nullptr && vq.manifold == nullptr) {
+      out += h;
+    } else {
+      const ConstMatrixRef pp(
+          plus_jacobian(block.parameters[pair->p].variable), vp.ambient_size,
+          vp.tangent_size);
+      const ConstMatrixRef pq(
+          plus_jacobian(block.parameters[pair->q].variable), vq.ambient_size,
+          vq.tangent_size);
+      out.noalias() += pp.transpose() * h * pq;
     }
   }
   return true;
@@ -374,7 +432,7 @@ bool Evaluator::EvaluateBlocks(const double* x, bool derivatives,
         options_.num_threads, static_cast<int>(program_.variables.size()),
         [&](int v) {
           const VariableBlock& variable = program_.variables[v];
-          double* plus = plus_jacobians_[v].data();
+          double* plus = plus_jacobians_.data() + plus_jacobian_offsets_[v];
           if (variable.manifold == nullptr) {
             MatrixRef(plus, variable.ambient_size, variable.tangent_size)
                 .setIdentity();
@@ -383,10 +441,23 @@ bool Evaluator::EvaluateBlocks(const double* x, bool derivatives,
           }
         });
   }
-  ParallelFor(
-      options_.num_threads, static_cast<int>(blocks_.size()), [&](int i) {
-        block_ok_[i] = EvaluateBlock(i, x, derivatives, multipliers) ? 1 : 0;
-      });
+  // Blocks go to the threads in chunks that share one scratch space (a
+  // local, so that a user function may itself run a solve).
+  constexpr int kBlocksPerChunk = 32;
+  const int num_blocks = static_cast<int>(blocks_.size());
+  ParallelFor(options_.num_threads,
+              (num_blocks + kBlocksPerChunk - 1) / kBlocksPerChunk,
+              [&](int chunk) {
+                Scratch scratch;
+                const int end =
+                    std::min(num_blocks, (chunk + 1) * kBlocksPerChunk);
+                for (int i = chunk * kBlocksPerChunk; i < end; ++i) {
+                  block_ok_[i] =
+                      EvaluateBlock(i, x, derivatives, multipliers, &scratch)
+                          ? 1
+                          : 0;
+                }
+              });
   bool all_ok = true;
   for (size_t i = 0; i < blocks_.size(); ++i) {
     if (!block_ok_[i]) {
@@ -412,43 +483,68 @@ void Evaluator::Assemble(bool derivatives) {
     std::fill(hessian_.valuePtr(), hessian_.valuePtr() + hessian_.nonZeros(),
               0.0);
   }
+  Scratch scratch;
   for (size_t i = 0; i < blocks_.size(); ++i) {
     const FunctionBlock& block = *blocks_[i];
-    const Workspace& w = workspaces_[i];
+    const BlockState& state = states_[i];
+    const double* values = values_.data() + state.values_offset;
+    const int* jacobian_offsets =
+        parameter_jacobian_offsets_.data() + state.parameters_begin;
     const bool is_constraint = block.kind == FunctionKind::kConstraint ||
                                block.kind == FunctionKind::kBound;
     if (is_constraint) {
-      std::copy(w.values.begin(), w.values.end(),
+      std::copy(values, values + block.num_rows,
                 constraints_.data() + block.row_offset);
     } else {
-      cost_ += w.cost;
+      cost_ += state.cost;
     }
     if (!derivatives) continue;
     for (size_t p = 0; p < block.parameters.size(); ++p) {
       const int v = block.parameters[p].variable;
       if (v < 0) continue;
       const VariableBlock& variable = program_.variables[v];
-      ConstMatrixRef jacobian(w.tangent_jacobian.data() + w.tangent_offsets[p],
+      ConstMatrixRef jacobian(jacobians_.data() + jacobian_offsets[p],
                               block.num_rows, variable.tangent_size);
       if (is_constraint) {
-        jacobian_pattern_.AddDenseBlock(w.jacobian_block_ids[p],
-                                        jacobian.data(), jacobian_.valuePtr());
+        jacobian_pattern_.AddDenseBlock(
+            jacobian_block_ids_[state.parameters_begin + p], jacobian.data(),
+            jacobian_.valuePtr());
       } else {
         // Residuals: ∇(½‖r̃‖²) = J̃ᵀr̃; objective terms: the Jacobian row.
         auto gradient =
             gradient_.segment(variable.tangent_offset, variable.tangent_size);
         if (block.kind == FunctionKind::kResidual) {
           gradient.noalias() +=
-              jacobian.transpose() * Eigen::Map<const Eigen::VectorXd>(
-                                         w.values.data(), block.num_rows);
+              jacobian.transpose() *
+              Eigen::Map<const Eigen::VectorXd>(values, block.num_rows);
         } else {
           gradient += jacobian.row(0).transpose();
         }
       }
     }
-    for (const Workspace::Pair& pair : w.pairs) {
-      hessian_pattern_.AddDenseBlock(pair.block_id,
-                                     w.pair_values.data() + pair.offset,
+    for (int k = state.pairs_begin; k < state.pairs_end; ++k) {
+      const Pair& pair = pairs_[k];
+      if (state.use_second_order) {
+        hessian_pattern_.AddDenseBlock(
+            pair.block_id,
+            pair_values_.data() + state.pair_values_offset + pair.offset,
+            hessian_.valuePtr());
+        continue;
+      }
+      // J̃_pᵀ J̃_q, formed here rather than stored per block.
+      const int tp =
+          program_.variables[block.parameters[pair.p].variable].tangent_size;
+      const int tq =
+          program_.variables[block.parameters[pair.q].variable].tangent_size;
+      GrowTo(&scratch.pair, tp * tq);
+      std::fill(scratch.pair.begin(), scratch.pair.begin() + tp * tq, 0.0);
+      MatrixRef out(scratch.pair.data(), tp, tq);
+      ConstMatrixRef jp(jacobians_.data() + jacobian_offsets[pair.p],
+                        block.num_rows, tp);
+      ConstMatrixRef jq(jacobians_.data() + jacobian_offsets[pair.q],
+                        block.num_rows, tq);
+      out.noalias() += jp.transpose() * jq;
+      hessian_pattern_.AddDenseBlock(pair.block_id, scratch.pair.data(),
                                      hessian_.valuePtr());
     }
   }

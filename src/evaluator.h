@@ -64,25 +64,47 @@ class Evaluator {
   double time_in_seconds() const { return time_in_seconds_; }
 
  private:
-  struct Workspace;
+  struct BlockState;
+  struct Pair;
+  struct Scratch;
   bool EvaluateBlocks(const double* x, bool derivatives,
                       const Vector* multipliers, std::string* error);
   bool EvaluateBlock(int index, const double* x, bool derivatives,
-                     const Vector* multipliers);
+                     const Vector* multipliers, Scratch* scratch);
   void Assemble(bool derivatives);
+  const double* plus_jacobian(int variable) const {
+    return plus_jacobians_.data() + plus_jacobian_offsets_[variable];
+  }
 
   const Program& program_;
   EvaluatorOptions options_;
   // All function blocks: residual blocks, constraint blocks (bounds
   // included), objective terms.
   std::vector<const FunctionBlock*> blocks_;
-  std::vector<Workspace> workspaces_;
+  // What a block's evaluation leaves for the assembly, in flat arrays
+  // indexed through BlockState: one small allocation per block would cost
+  // more than the values themselves on large pose graphs.
+  std::vector<BlockState> states_;
+  // Per parameter of every block (BlockState::parameters_begin): offset of
+  // its tangent Jacobian in jacobians_ (−1 for constants), and for
+  // constraint blocks its block id in the Jacobian pattern.
+  std::vector<int> parameter_jacobian_offsets_;
+  std::vector<int> jacobian_block_ids_;
+  // Function values (loss-corrected for residual blocks) and tangent
+  // Jacobians (row-major, rows × tangent size per parameter) of all blocks.
+  std::vector<double> values_;
+  std::vector<double> jacobians_;
+  // Hessian blocks of every block, and (second-order blocks only, whose
+  // contribution is computed while the block is evaluated) their values.
+  std::vector<Pair> pairs_;
+  std::vector<double> pair_values_;
   // Per block: did its last evaluation succeed (char, not bool, so that
   // threads write distinct bytes).
   std::vector<char> block_ok_;
   // PlusJacobian of each variable at the current x (ambient × tangent,
-  // row-major).
-  std::vector<std::vector<double>> plus_jacobians_;
+  // row-major), at plus_jacobian_offsets_[v].
+  std::vector<double> plus_jacobians_;
+  std::vector<int> plus_jacobian_offsets_;
 
   BlockSparsePattern hessian_pattern_;
   BlockSparsePattern jacobian_pattern_;
