@@ -43,21 +43,75 @@ class Cholmod {
   Cholmod(const Cholmod&) = delete;
   Cholmod& operator=(const Cholmod&) = delete;
 
-  // Creates the n×n lower-triangular matrix with the given CSC pattern and
-  // analyses it. Returns false when CHOLMOD fails.
+  // Analyses the n×n symmetric matrix S whose lower triangle has the given
+  // CSC pattern (sorted, diagonal included) and creates CHOLMOD's matrix
+  // for it. CHOLMOD's fill-reducing ordering P is computed once, here, and
+  // the matrix is then stored already permuted, P S Pᵀ, with a factor
+  // analysed in the natural order: cholmod_factorize then works on our
+  // array directly, where with the ordering inside the factor it builds
+  // one or two permuted transposes (new memory the size of S) at every
+  // factorisation. The stored layout is the one those transposes produce
+  // (found by transposing entry indices once), so that the factorisation
+  // sees the same entries in the same order and computes the same factor
+  // bit for bit. `entry_positions` receives, for each entry of the given
+  // pattern, its index in values(). Returns false when CHOLMOD fails.
   bool Analyze(int n, const std::vector<int>& column_starts,
-               const std::vector<int>& rows) {
-    matrix_ = cholmod_allocate_sparse(n, n, rows.size(), /*sorted=*/1,
-                                      /*packed=*/1, /*stype=*/-1, CHOLMOD_REAL,
-                                      &common_);
+               const std::vector<int>& rows, std::vector<int>* entry_positions) {
+    const size_t nnz = rows.size();
+    cholmod_sparse* indices = cholmod_allocate_sparse(
+        n, n, nnz, /*sorted=*/1, /*packed=*/1, /*stype=*/-1, CHOLMOD_REAL,
+        &common_);
+    if (indices == nullptr) return false;
+    std::copy(column_starts.begin(), column_starts.end(),
+              static_cast<int*>(indices->p));
+    std::copy(rows.begin(), rows.end(), static_cast<int*>(indices->i));
+    double* index_values = static_cast<double*>(indices->x);
+    for (size_t p = 0; p < nnz; ++p) index_values[p] = static_cast<double>(p);
+    cholmod_factor* ordering = cholmod_analyze(indices, &common_);
+    if (ordering == nullptr || common_.status != CHOLMOD_OK) {
+      if (ordering != nullptr) cholmod_free_factor(&ordering, &common_);
+      cholmod_free_sparse(&indices, &common_);
+      return false;
+    }
+    const int* perm = static_cast<const int*>(ordering->Perm);
+    permutation_.assign(perm, perm + n);
+    supernodal_ = ordering->is_super != 0;
+    cholmod_free_factor(&ordering, &common_);
+    // What cholmod_factorize does to a lower-triangular input with the
+    // ordering in the factor: triu(P S Pᵀ) for the simplicial LDLᵀ, and
+    // that transposed again, tril(P S Pᵀ), for the supernodal LLᵀ.
+    cholmod_sparse* upper = cholmod_ptranspose(
+        indices, 2, permutation_.data(), nullptr, 0, &common_);
+    cholmod_free_sparse(&indices, &common_);
+    if (upper == nullptr) return false;
+    if (supernodal_) {
+      matrix_ = cholmod_ptranspose(upper, 2, nullptr, nullptr, 0, &common_);
+      cholmod_free_sparse(&upper, &common_);
+    } else {
+      matrix_ = upper;
+    }
     rhs_ = cholmod_allocate_dense(n, 1, n, CHOLMOD_REAL, &common_);
     if (matrix_ == nullptr || rhs_ == nullptr) return false;
-    std::copy(column_starts.begin(), column_starts.end(),
-              static_cast<int*>(matrix_->p));
-    std::copy(rows.begin(), rows.end(), static_cast<int*>(matrix_->i));
-    std::fill_n(values(), rows.size(), 0.0);
+    const int* starts = static_cast<const int*>(matrix_->p);
+    const int* permuted_rows = static_cast<const int*>(matrix_->i);
+    entry_positions->assign(nnz, -1);
+    diagonal_positions_.assign(n, -1);
+    for (int j = 0; j < n; ++j) {
+      for (int p = starts[j]; p < starts[j + 1]; ++p) {
+        (*entry_positions)[static_cast<size_t>(values()[p])] = p;
+        if (permuted_rows[p] == j) diagonal_positions_[j] = p;
+      }
+    }
+    std::fill_n(values(), nnz, 0.0);
+
+    // Analyse P S Pᵀ as it is: natural order, no postorder (P already
+    // holds CHOLMOD's postorder).
+    common_.nmethods = 1;
+    common_.method[0].ordering = CHOLMOD_NATURAL;
+    common_.postorder = 0;
     factor_ = cholmod_analyze(matrix_, &common_);
-    return factor_ != nullptr && common_.status == CHOLMOD_OK;
+    return factor_ != nullptr && common_.status == CHOLMOD_OK &&
+           (factor_->is_super != 0) == supernodal_;
   }
 
   double* values() { return static_cast<double*>(matrix_->x); }
@@ -80,6 +134,7 @@ class Cholmod {
       return Factorization::kNotPositiveDefinite;
     }
     ComputeMatrixDiagonal();
+    // The identity: matrix_ is stored permuted (see Analyze).
     const int* permutation = static_cast<const int*>(factor_->Perm);
     // A simplicial LDLᵀ factor succeeds on indefinite matrices: a negative
     // D_kk is "not positive definite" as much as CHOLMOD's own failure.
@@ -97,27 +152,26 @@ class Cholmod {
 
   // b ← (matrix + δI)⁻¹ b for the last successful Factorize.
   bool SolveInPlace(Vector* b) {
-    std::copy_n(b->data(), b->size(), static_cast<double*>(rhs_->x));
+    // (P S Pᵀ) y = P b, b ← Pᵀ y.
+    double* rhs = static_cast<double*>(rhs_->x);
+    const int n = static_cast<int>(b->size());
+    for (int k = 0; k < n; ++k) rhs[k] = (*b)[permutation_[k]];
     if (!cholmod_solve2(CHOLMOD_A, factor_, rhs_, nullptr, &solution_,
                         nullptr, &work_y_, &work_e_, &common_)) {
       return false;
     }
-    std::copy_n(static_cast<const double*>(solution_->x), b->size(),
-                b->data());
+    const double* y = static_cast<const double*>(solution_->x);
+    for (int k = 0; k < n; ++k) (*b)[permutation_[k]] = y[k];
     return true;
   }
 
  private:
   void ComputeMatrixDiagonal() {
     const int n = static_cast<int>(matrix_->ncol);
-    const int* column_starts = static_cast<const int*>(matrix_->p);
-    const int* rows = static_cast<const int*>(matrix_->i);
     const double* x = values();
     diagonal_.assign(n, 0.0);
     for (int j = 0; j < n; ++j) {
-      // Lower triangle, sorted: the diagonal is each column's first entry.
-      const int p = column_starts[j];
-      if (p < column_starts[j + 1] && rows[p] == j) diagonal_[j] = x[p];
+      if (diagonal_positions_[j] >= 0) diagonal_[j] = x[diagonal_positions_[j]];
     }
   }
 
@@ -157,6 +211,12 @@ class Cholmod {
   cholmod_dense* work_y_ = nullptr;
   cholmod_dense* work_e_ = nullptr;
   std::vector<double> diagonal_;
+  // Index in values() of each diagonal entry (−1 where there is none).
+  std::vector<int> diagonal_positions_;
+  // CHOLMOD's fill-reducing ordering: row k of matrix_ is row
+  // permutation_[k] of S.
+  std::vector<int> permutation_;
+  bool supernodal_ = false;
 };
 
 class CondensedKktSolver final : public KktSolver {
@@ -175,11 +235,16 @@ class CondensedKktSolver final : public KktSolver {
     std::vector<int> column_starts;
     std::vector<int> rows;
     BuildPattern(hessian, jacobian, &column_starts, &rows);
-    if (!cholmod_.Analyze(n_, column_starts, rows)) {
+    std::vector<int> entry_positions;
+    if (!cholmod_.Analyze(n_, column_starts, rows, &entry_positions)) {
       *error = "KktSolver: CHOLMOD's symbolic analysis of the condensed "
                "system failed.";
       return false;
     }
+    for (int& position : hessian_to_matrix_) {
+      position = entry_positions[position];
+    }
+    for (int& position : pair_to_matrix_) position = entry_positions[position];
     return true;
   }
 
