@@ -291,11 +291,39 @@ class CondensedKktSolver final : public KktSolver {
  private:
   enum class Outcome { kSolved, kNoInertia, kInaccurate };
 
+  // Whether every column of the (sorted, lower-triangular) H starts with
+  // its diagonal entry.
+  static bool HasLeadingDiagonal(const SparseMatrix& hessian) {
+    const int* starts = hessian.outerIndexPtr();
+    const int* rows = hessian.innerIndexPtr();
+    for (int j = 0; j < hessian.cols(); ++j) {
+      if (starts[j] == starts[j + 1] || rows[starts[j]] != j) return false;
+    }
+    return true;
+  }
+
   // S's pattern: the lower triangles of H, of every JᵢᵀJᵢ (i a row of J)
   // and the diagonal. Fills the maps from H's entries and from the pairs of
   // entries of each row of J to positions in S's value array.
   void BuildPattern(const SparseMatrix& hessian, const SparseMatrix& jacobian,
                     std::vector<int>* column_starts, std::vector<int>* rows) {
+    if (m_ == 0 && hessian.isCompressed() && HasLeadingDiagonal(hessian)) {
+      // S = H + δI has H's own pattern: nothing to merge or sort.
+      column_starts->assign(hessian.outerIndexPtr(),
+                            hessian.outerIndexPtr() + n_ + 1);
+      rows->assign(hessian.innerIndexPtr(),
+                   hessian.innerIndexPtr() + hessian.nonZeros());
+      hessian_to_matrix_.resize(hessian.nonZeros());
+      for (int k = 0; k < static_cast<int>(hessian.nonZeros()); ++k) {
+        hessian_to_matrix_[k] = k;
+      }
+      pair_starts_.assign(1, 0);
+      pair_first_.clear();
+      pair_second_.clear();
+      pair_to_matrix_.clear();
+      num_matrix_values_ = static_cast<int>(hessian.nonZeros());
+      return;
+    }
     // J's entries grouped by row, each as (column, index in J's values).
     std::vector<int> row_starts(m_ + 1, 0);
     for (int j = 0; j < n_; ++j) {
