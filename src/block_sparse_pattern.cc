@@ -42,55 +42,71 @@ int BlockSparsePattern::BlockId(int row_block, int col_block) const {
 void BlockSparsePattern::Finalize(Eigen::SparseMatrix<double>* matrix) {
   const int num_rows = row_offsets_.back();
   const int num_cols = col_offsets_.back();
-  // Blocks of each column block, sorted by row block: in compressed-column
-  // storage each column then lists the blocks' row ranges in order.
-  std::vector<std::vector<int>> blocks_of_column(col_sizes_.size());
-  for (int id = 0; id < static_cast<int>(blocks_.size()); ++id) {
-    blocks_of_column[blocks_[id].col_block].push_back(id);
-  }
-  first_column_.assign(blocks_.size(), 0);
-  skip_.assign(blocks_.size(), 0);
+  const int num_blocks = static_cast<int>(blocks_.size());
+  const int num_col_blocks = static_cast<int>(col_sizes_.size());
+  first_column_.assign(num_blocks, 0);
+  skip_.assign(num_blocks, 0);
   int total = 0;
-  for (const Block& block : blocks_) total += col_sizes_[block.col_block];
+  Eigen::Index num_entries = 0;
+  for (int id = 0; id < num_blocks; ++id) {
+    const Block& block = blocks_[id];
+    const int rows = row_sizes_[block.row_block];
+    const int cols = col_sizes_[block.col_block];
+    first_column_[id] = total;
+    total += cols;
+    skip_[id] = (lower_triangular_ && block.row_block == block.col_block) ? 1
+                                                                          : 0;
+    // A diagonal block of a lower triangle stores rows c .. rows−1 of its
+    // column c.
+    num_entries += skip_[id] ? static_cast<Eigen::Index>(cols) *
+                                   (2 * rows - cols + 1) / 2
+                             : static_cast<Eigen::Index>(rows) * cols;
+  }
   column_starts_.resize(total);
-  int next = 0;
-  for (int id = 0; id < static_cast<int>(blocks_.size()); ++id) {
-    first_column_[id] = next;
-    next += col_sizes_[blocks_[id].col_block];
-    skip_[id] =
-        (lower_triangular_ && blocks_[id].row_block == blocks_[id].col_block)
-            ? 1
-            : 0;
+
+  // Blocks grouped by column block (a counting sort), each group sorted by
+  // row block: in compressed-column storage each column then lists the
+  // blocks' row ranges in order.
+  std::vector<int> group_starts(num_col_blocks + 1, 0);
+  for (const Block& block : blocks_) ++group_starts[block.col_block + 1];
+  std::partial_sum(group_starts.begin(), group_starts.end(),
+                   group_starts.begin());
+  std::vector<int> by_column(num_blocks);
+  {
+    std::vector<int> next(group_starts.begin(), group_starts.end() - 1);
+    for (int id = 0; id < num_blocks; ++id) {
+      by_column[next[blocks_[id].col_block]++] = id;
+    }
   }
 
-  std::vector<int> outer(num_cols + 1, 0);
-  std::vector<int> inner;
-  for (size_t cb = 0; cb < col_sizes_.size(); ++cb) {
-    std::vector<int>& ids = blocks_of_column[cb];
-    std::sort(ids.begin(), ids.end(), [&](int a, int b) {
+  matrix->resize(num_rows, num_cols);
+  matrix->resizeNonZeros(num_entries);
+  int* outer = matrix->outerIndexPtr();
+  int* inner = matrix->innerIndexPtr();
+  int next_entry = 0;
+  for (int cb = 0; cb < num_col_blocks; ++cb) {
+    int* ids_begin = by_column.data() + group_starts[cb];
+    int* ids_end = by_column.data() + group_starts[cb + 1];
+    std::sort(ids_begin, ids_end, [&](int a, int b) {
       return blocks_[a].row_block < blocks_[b].row_block;
     });
     for (int c = 0; c < col_sizes_[cb]; ++c) {
-      const int column = col_offsets_[cb] + c;
-      outer[column] = static_cast<int>(inner.size());
-      for (int id : ids) {
-        const int rb = blocks_[id].row_block;
-        const int first_row = skip_[id] ? c : 0;
+      outer[col_offsets_[cb] + c] = next_entry;
+      for (const int* id = ids_begin; id != ids_end; ++id) {
+        const int rb = blocks_[*id].row_block;
+        const int first_row = skip_[*id] ? c : 0;
         // The block's first stored entry in this column: local row 0, or
         // local row c for a diagonal block (ValueIndex subtracts c then).
-        column_starts_[first_column_[id] + c] = static_cast<int>(inner.size());
+        column_starts_[first_column_[*id] + c] = next_entry;
         for (int r = first_row; r < row_sizes_[rb]; ++r) {
-          inner.push_back(row_offsets_[rb] + r);
+          inner[next_entry++] = row_offsets_[rb] + r;
         }
       }
     }
   }
-  outer[num_cols] = static_cast<int>(inner.size());
-  matrix->resize(num_rows, num_cols);
-  matrix->resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
-  std::copy(outer.begin(), outer.end(), matrix->outerIndexPtr());
-  std::copy(inner.begin(), inner.end(), matrix->innerIndexPtr());
-  std::fill(matrix->valuePtr(), matrix->valuePtr() + inner.size(), 0.0);
+  outer[num_cols] = next_entry;
+  DCHECK_EQ(next_entry, num_entries);
+  std::fill(matrix->valuePtr(), matrix->valuePtr() + num_entries, 0.0);
 }
 
 void BlockSparsePattern::AddDenseBlock(int block_id, const double* values,
