@@ -1,5 +1,7 @@
 #include "condensed_kkt_solver.h"
 
+#include <dlfcn.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -17,11 +19,52 @@ double InfNorm(const Vector& v) {
   return v.size() == 0 ? 0.0 : v.lpNorm<Eigen::Infinity>();
 }
 
+// While alive, makes the OpenMP parallel regions opened by the calling
+// thread run on that thread alone (max-active-levels 0, which libgomp
+// keeps per thread; restored on exit). CHOLMOD's supernodal factorisation
+// opens several regions per supernode with a fixed team of 4; on a loaded
+// or small machine waking that team costs more than the work it shares,
+// and a one-thread solve should not start threads at all. The OpenMP
+// runtime is the one CHOLMOD brought into the process, looked up at run
+// time: without one (CHOLMOD built without OpenMP) this does nothing.
+class SerialOpenMpScope {
+ public:
+  explicit SerialOpenMpScope(bool active) {
+    if (!active || Api().get == nullptr || Api().set == nullptr) return;
+    saved_ = Api().get();
+    Api().set(0);
+  }
+  ~SerialOpenMpScope() {
+    if (saved_ >= 0) Api().set(saved_);
+  }
+  SerialOpenMpScope(const SerialOpenMpScope&) = delete;
+  SerialOpenMpScope& operator=(const SerialOpenMpScope&) = delete;
+
+ private:
+  struct Functions {
+    int (*get)() = nullptr;
+    void (*set)(int) = nullptr;
+  };
+  static const Functions& Api() {
+    static const Functions functions = [] {
+      Functions f;
+      f.get = reinterpret_cast<int (*)()>(
+          dlsym(RTLD_DEFAULT, "omp_get_max_active_levels"));
+      f.set = reinterpret_cast<void (*)(int)>(
+          dlsym(RTLD_DEFAULT, "omp_set_max_active_levels"));
+      return f;
+    }();
+    return functions;
+  }
+  int saved_ = -1;
+};
+
 // Owns a cholmod_common and what was allocated with it, so that every exit
 // path frees them.
 class Cholmod {
  public:
-  Cholmod() {
+  // `serial`: see SerialOpenMpScope.
+  explicit Cholmod(bool serial) : serial_(serial) {
     cholmod_start(&common_);
     // Errors are returned through `status`, not printed: a non-positive-
     // definite matrix is an expected outcome of inertia correction.
@@ -127,8 +170,11 @@ class Cholmod {
   // mistaken for a singular one.
   Factorization Factorize(double delta, double pivot_relative_tolerance) {
     double beta[2] = {delta, 0.0};
-    const int ok =
-        cholmod_factorize_p(matrix_, beta, nullptr, 0, factor_, &common_);
+    int ok = 0;
+    {
+      const SerialOpenMpScope serial(serial_);
+      ok = cholmod_factorize_p(matrix_, beta, nullptr, 0, factor_, &common_);
+    }
     if (!ok || common_.status != CHOLMOD_OK ||
         factor_->minor < factor_->n) {
       return Factorization::kNotPositiveDefinite;
@@ -203,6 +249,7 @@ class Cholmod {
     }
   }
 
+  const bool serial_;
   cholmod_common common_;
   cholmod_sparse* matrix_ = nullptr;
   cholmod_factor* factor_ = nullptr;
@@ -228,6 +275,7 @@ class CondensedKktSolver final : public KktSolver {
         m_(static_cast<int>(jacobian.rows())),
         hessian_nonzeros_(hessian.nonZeros()),
         jacobian_nonzeros_(jacobian.nonZeros()),
+        cholmod_(options.num_threads <= 1),
         mask_(m_) {}
 
   bool Initialize(const SparseMatrix& hessian, const SparseMatrix& jacobian,
