@@ -54,13 +54,13 @@ void BlockSparsePattern::Finalize(Eigen::SparseMatrix<double>* matrix) {
     const int cols = col_sizes_[block.col_block];
     first_column_[id] = total;
     total += cols;
-    skip_[id] = (lower_triangular_ && block.row_block == block.col_block) ? 1
-                                                                          : 0;
+    skip_[id] =
+        (lower_triangular_ && block.row_block == block.col_block) ? 1 : 0;
     // A diagonal block of a lower triangle stores rows c .. rows−1 of its
     // column c.
-    num_entries += skip_[id] ? static_cast<Eigen::Index>(cols) *
-                                   (2 * rows - cols + 1) / 2
-                             : static_cast<Eigen::Index>(rows) * cols;
+    num_entries +=
+        skip_[id] ? static_cast<Eigen::Index>(cols) * (2 * rows - cols + 1) / 2
+                  : static_cast<Eigen::Index>(rows) * cols;
   }
   column_starts_.resize(total);
 
@@ -121,6 +121,58 @@ void BlockSparsePattern::AddDenseBlock(int block_id, const double* values,
       column[r] += values[r * cols + c];
     }
   }
+}
+
+namespace {
+
+// The loops of AddTransposeProduct; fixed sizes (the common pose-graph
+// blocks) let the compiler unroll them. Same operations in the same order.
+template <int kRows, int kCols, int kDepth>
+void AddTransposeProductLoops(int rows, int cols, int depth, bool diagonal,
+                              const double* a, const double* b,
+                              const int* column_value_index,
+                              double* matrix_values) {
+  if (kRows > 0) rows = kRows;
+  if (kCols > 0) cols = kCols;
+  if (kDepth > 0) depth = kDepth;
+  for (int c = 0; c < cols; ++c) {
+    double* column = matrix_values + column_value_index[c];
+    for (int r = diagonal ? c : 0; r < rows; ++r) {
+      double sum = 0.0;
+      for (int k = 0; k < depth; ++k) sum += a[k * rows + r] * b[k * cols + c];
+      column[r] += 0.0 + sum;
+    }
+  }
+}
+
+}  // namespace
+
+void BlockSparsePattern::AddTransposeProduct(int block_id, const double* a,
+                                             const double* b, int depth,
+                                             double* matrix_values) const {
+  const Block& block = blocks_[block_id];
+  const int rows = row_sizes_[block.row_block];
+  const int cols = col_sizes_[block.col_block];
+  const bool diagonal = skip_[block_id] != 0;
+  // Where row 0 of each column of the block would be (ValueIndex(id, 0, c)).
+  constexpr int kMaxFixedColumns = 3;
+  int column_value_index[kMaxFixedColumns];
+  if (rows == 3 && cols == 3 && (depth == 3 || depth == 6)) {
+    for (int c = 0; c < 3; ++c)
+      column_value_index[c] = ValueIndex(block_id, 0, c);
+    if (depth == 3) {
+      AddTransposeProductLoops<3, 3, 3>(rows, cols, depth, diagonal, a, b,
+                                        column_value_index, matrix_values);
+    } else {
+      AddTransposeProductLoops<3, 3, 6>(rows, cols, depth, diagonal, a, b,
+                                        column_value_index, matrix_values);
+    }
+    return;
+  }
+  std::vector<int> indices(cols);
+  for (int c = 0; c < cols; ++c) indices[c] = ValueIndex(block_id, 0, c);
+  AddTransposeProductLoops<0, 0, 0>(rows, cols, depth, diagonal, a, b,
+                                    indices.data(), matrix_values);
 }
 
 }  // namespace proxnlp::internal

@@ -47,6 +47,15 @@ class BlockSparsePattern {
   void AddDenseBlock(int block_id, const double* values,
                      double* matrix_values) const;
 
+  // Adds aᵀb into `matrix_values`, a and b row-major with `depth` rows and
+  // the block's rows and columns as columns: a Gauss–Newton block JₚᵀJ_q
+  // without a temporary. Each entry is 0 + Σₖ a_kr b_kc summed in order of
+  // k, which is what Eigen's coefficient-wise product computes for small
+  // dynamic matrices (depth + rows + cols < 20, all pose-graph blocks), so
+  // that the Hessian is bit for bit the one `out.noalias() += aᵀ * b` gave.
+  void AddTransposeProduct(int block_id, const double* a, const double* b,
+                           int depth, double* matrix_values) const;
+
   int row_block_offset(int row_block) const { return row_offsets_[row_block]; }
   int col_block_offset(int col_block) const { return col_offsets_[col_block]; }
 

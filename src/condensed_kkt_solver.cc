@@ -99,11 +99,12 @@ class Cholmod {
   // bit for bit. `entry_positions` receives, for each entry of the given
   // pattern, its index in values(). Returns false when CHOLMOD fails.
   bool Analyze(int n, const std::vector<int>& column_starts,
-               const std::vector<int>& rows, std::vector<int>* entry_positions) {
+               const std::vector<int>& rows,
+               std::vector<int>* entry_positions) {
     const size_t nnz = rows.size();
-    cholmod_sparse* indices = cholmod_allocate_sparse(
-        n, n, nnz, /*sorted=*/1, /*packed=*/1, /*stype=*/-1, CHOLMOD_REAL,
-        &common_);
+    cholmod_sparse* indices =
+        cholmod_allocate_sparse(n, n, nnz, /*sorted=*/1, /*packed=*/1,
+                                /*stype=*/-1, CHOLMOD_REAL, &common_);
     if (indices == nullptr) return false;
     std::copy(column_starts.begin(), column_starts.end(),
               static_cast<int*>(indices->p));
@@ -123,8 +124,8 @@ class Cholmod {
     // What cholmod_factorize does to a lower-triangular input with the
     // ordering in the factor: triu(P S Pᵀ) for the simplicial LDLᵀ, and
     // that transposed again, tril(P S Pᵀ), for the supernodal LLᵀ.
-    cholmod_sparse* upper = cholmod_ptranspose(
-        indices, 2, permutation_.data(), nullptr, 0, &common_);
+    cholmod_sparse* upper = cholmod_ptranspose(indices, 2, permutation_.data(),
+                                               nullptr, 0, &common_);
     cholmod_free_sparse(&indices, &common_);
     if (upper == nullptr) return false;
     if (supernodal_) {
@@ -159,8 +160,11 @@ class Cholmod {
 
   double* values() { return static_cast<double*>(matrix_->x); }
 
-  enum class Factorization { kPositiveDefinite, kNotPositiveDefinite,
-                             kNearlySingular };
+  enum class Factorization {
+    kPositiveDefinite,
+    kNotPositiveDefinite,
+    kNearlySingular
+  };
 
   // Factors matrix + δI. Not positive definite: CHOLMOD met a non-positive
   // pivot. Nearly singular: some pivot L_kk² is at most
@@ -175,8 +179,7 @@ class Cholmod {
       const SerialOpenMpScope serial(serial_);
       ok = cholmod_factorize_p(matrix_, beta, nullptr, 0, factor_, &common_);
     }
-    if (!ok || common_.status != CHOLMOD_OK ||
-        factor_->minor < factor_->n) {
+    if (!ok || common_.status != CHOLMOD_OK || factor_->minor < factor_->n) {
       return Factorization::kNotPositiveDefinite;
     }
     ComputeMatrixDiagonal();
@@ -202,8 +205,8 @@ class Cholmod {
     double* rhs = static_cast<double*>(rhs_->x);
     const int n = static_cast<int>(b->size());
     for (int k = 0; k < n; ++k) rhs[k] = (*b)[permutation_[k]];
-    if (!cholmod_solve2(CHOLMOD_A, factor_, rhs_, nullptr, &solution_,
-                        nullptr, &work_y_, &work_e_, &common_)) {
+    if (!cholmod_solve2(CHOLMOD_A, factor_, rhs_, nullptr, &solution_, nullptr,
+                        &work_y_, &work_e_, &common_)) {
       return false;
     }
     const double* y = static_cast<const double*>(solution_->x);
@@ -285,8 +288,9 @@ class CondensedKktSolver final : public KktSolver {
     BuildPattern(hessian, jacobian, &column_starts, &rows);
     std::vector<int> entry_positions;
     if (!cholmod_.Analyze(n_, column_starts, rows, &entry_positions)) {
-      *error = "KktSolver: CHOLMOD's symbolic analysis of the condensed "
-               "system failed.";
+      *error =
+          "KktSolver: CHOLMOD's symbolic analysis of the condensed "
+          "system failed.";
       return false;
     }
     for (int& position : hessian_to_matrix_) {
@@ -310,10 +314,10 @@ class CondensedKktSolver final : public KktSolver {
     // Without primal unknowns there is nothing to condense.
     const bool condensed_may_work =
         n_ > 0 && !(m_ > 0 && full_kkt_threshold_mu_ > 0.0 &&
-          mu <= full_kkt_threshold_mu_);
+                    mu <= full_kkt_threshold_mu_);
     if (condensed_may_work) {
-      const Outcome outcome = SolveCondensed(hessian, jacobian, active, mu,
-                                             r_x, r_lambda, dx, dlambda, stats);
+      const Outcome outcome = SolveCondensed(hessian, jacobian, active, mu, r_x,
+                                             r_lambda, dx, dlambda, stats);
       if (outcome == Outcome::kSolved) return true;
       // S(δ) ≻ 0 exactly when K(δ) has the right inertia, so no δ would
       // work for the full system either.
@@ -332,8 +336,8 @@ class CondensedKktSolver final : public KktSolver {
       }
       full_kkt_threshold_mu_ = std::max(full_kkt_threshold_mu_, mu);
     }
-    return SolveFull(hessian, jacobian, active, mu, r_x, r_lambda, dx,
-                     dlambda, stats, error);
+    return SolveFull(hessian, jacobian, active, mu, r_x, r_lambda, dx, dlambda,
+                     stats, error);
   }
 
  private:
@@ -466,8 +470,8 @@ class CondensedKktSolver final : public KktSolver {
           "differs from the one the solver was created with.";
       return false;
     }
-    return ValidateKktSolveArguments(n_, m_, hessian, jacobian, active, mu,
-                                     r_x, r_lambda, dx, dlambda, error);
+    return ValidateKktSolveArguments(n_, m_, hessian, jacobian, active, mu, r_x,
+                                     r_lambda, dx, dlambda, error);
   }
 
   // S(0) = H + J_Aᵀ J_A / μ into CHOLMOD's value array.
@@ -564,7 +568,8 @@ class CondensedKktSolver final : public KktSolver {
     Vector candidate;
     Vector candidate_residual;
     int steps = 0;
-    while (residual_norm > target && steps < options_.max_num_refinement_steps) {
+    while (residual_norm > target &&
+           steps < options_.max_num_refinement_steps) {
       if (!ApplyInverse(jacobian, &residual)) break;
       candidate = solution - residual;
       MultiplyKkt(hessian, jacobian, mask_, mu_, delta, candidate,

@@ -51,9 +51,9 @@ double Seconds() {
 // What the assembly needs of a block's last evaluation, and where its
 // entries live in the evaluator's flat arrays.
 struct Evaluator::BlockState {
-  int values_offset = 0;      // into values_, num_rows entries
-  int parameters_begin = 0;   // into parameter_jacobian_offsets_
-  int pairs_begin = 0;        // into pairs_
+  int values_offset = 0;     // into values_, num_rows entries
+  int parameters_begin = 0;  // into parameter_jacobian_offsets_
+  int pairs_begin = 0;       // into pairs_
   int pairs_end = 0;
   int pair_values_offset = -1;  // into pair_values_ (second-order only)
   bool use_second_order = false;
@@ -69,7 +69,7 @@ struct Evaluator::Pair {
   int offset;  // into the block's pair values, tangent(p) × tangent(q)
 };
 
-// Space a block needs only while it is evaluated or assembled, shared by
+// Space a block needs only while it is evaluated, shared by
 // the blocks of one chunk (see EvaluateBlocks) and grown as they need.
 struct Evaluator::Scratch {
   std::vector<const double*> parameter_pointers;
@@ -81,8 +81,6 @@ struct Evaluator::Scratch {
   std::vector<double> ambient_hessian;
   std::vector<int> ambient_hessian_offsets;
   std::vector<double> weights;
-  // One Gauss–Newton Hessian block during the assembly.
-  std::vector<double> pair;
 };
 
 namespace {
@@ -402,8 +400,7 @@ bool Evaluator::EvaluateBlock(int index, const double* x, bool derivatives,
         program_.variables[block.parameters[pair->p].variable];
     const VariableBlock& vq =
         program_.variables[block.parameters[pair->q].variable];
-    MatrixRef out(pair_values + pair->offset, vp.tangent_size,
-                  vq.tangent_size);
+    MatrixRef out(pair_values + pair->offset, vp.tangent_size, vq.tangent_size);
     const auto h = hessian.block(ambient_hessian_offsets[pair->p],
                                  ambient_hessian_offsets[pair->q],
                                  vp.ambient_size, vq.ambient_size);
@@ -412,12 +409,10 @@ bool Evaluator::EvaluateBlock(int index, const double* x, bool derivatives,
     if (vp.manifold == nullptr && vq.manifold == nullptr) {
       out += h;
     } else {
-      const ConstMatrixRef pp(
-          plus_jacobian(block.parameters[pair->p].variable), vp.ambient_size,
-          vp.tangent_size);
-      const ConstMatrixRef pq(
-          plus_jacobian(block.parameters[pair->q].variable), vq.ambient_size,
-          vq.tangent_size);
+      const ConstMatrixRef pp(plus_jacobian(block.parameters[pair->p].variable),
+                              vp.ambient_size, vp.tangent_size);
+      const ConstMatrixRef pq(plus_jacobian(block.parameters[pair->q].variable),
+                              vq.ambient_size, vq.tangent_size);
       out.noalias() += pp.transpose() * h * pq;
     }
   }
@@ -445,19 +440,16 @@ bool Evaluator::EvaluateBlocks(const double* x, bool derivatives,
   // local, so that a user function may itself run a solve).
   constexpr int kBlocksPerChunk = 32;
   const int num_blocks = static_cast<int>(blocks_.size());
-  ParallelFor(options_.num_threads,
-              (num_blocks + kBlocksPerChunk - 1) / kBlocksPerChunk,
-              [&](int chunk) {
-                Scratch scratch;
-                const int end =
-                    std::min(num_blocks, (chunk + 1) * kBlocksPerChunk);
-                for (int i = chunk * kBlocksPerChunk; i < end; ++i) {
-                  block_ok_[i] =
-                      EvaluateBlock(i, x, derivatives, multipliers, &scratch)
-                          ? 1
-                          : 0;
-                }
-              });
+  ParallelFor(
+      options_.num_threads,
+      (num_blocks + kBlocksPerChunk - 1) / kBlocksPerChunk, [&](int chunk) {
+        Scratch scratch;
+        const int end = std::min(num_blocks, (chunk + 1) * kBlocksPerChunk);
+        for (int i = chunk * kBlocksPerChunk; i < end; ++i) {
+          block_ok_[i] =
+              EvaluateBlock(i, x, derivatives, multipliers, &scratch) ? 1 : 0;
+        }
+      });
   bool all_ok = true;
   for (size_t i = 0; i < blocks_.size(); ++i) {
     if (!block_ok_[i]) {
@@ -483,7 +475,6 @@ void Evaluator::Assemble(bool derivatives) {
     std::fill(hessian_.valuePtr(), hessian_.valuePtr() + hessian_.nonZeros(),
               0.0);
   }
-  Scratch scratch;
   for (size_t i = 0; i < blocks_.size(); ++i) {
     const FunctionBlock& block = *blocks_[i];
     const BlockState& state = states_[i];
@@ -532,20 +523,10 @@ void Evaluator::Assemble(bool derivatives) {
         continue;
       }
       // J̃_pᵀ J̃_q, formed here rather than stored per block.
-      const int tp =
-          program_.variables[block.parameters[pair.p].variable].tangent_size;
-      const int tq =
-          program_.variables[block.parameters[pair.q].variable].tangent_size;
-      GrowTo(&scratch.pair, tp * tq);
-      std::fill(scratch.pair.begin(), scratch.pair.begin() + tp * tq, 0.0);
-      MatrixRef out(scratch.pair.data(), tp, tq);
-      ConstMatrixRef jp(jacobians_.data() + jacobian_offsets[pair.p],
-                        block.num_rows, tp);
-      ConstMatrixRef jq(jacobians_.data() + jacobian_offsets[pair.q],
-                        block.num_rows, tq);
-      out.noalias() += jp.transpose() * jq;
-      hessian_pattern_.AddDenseBlock(pair.block_id, scratch.pair.data(),
-                                     hessian_.valuePtr());
+      hessian_pattern_.AddTransposeProduct(
+          pair.block_id, jacobians_.data() + jacobian_offsets[pair.p],
+          jacobians_.data() + jacobian_offsets[pair.q], block.num_rows,
+          hessian_.valuePtr());
     }
   }
 }

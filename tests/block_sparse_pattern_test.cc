@@ -4,6 +4,7 @@
 
 #include "block_sparse_pattern.h"
 
+#include <cmath>
 #include <utility>
 #include <vector>
 
@@ -42,7 +43,8 @@ void ExpectPattern(const Eigen::SparseMatrix<double>& matrix,
   ASSERT_EQ(matrix.cols(), expected_structure.cols());
   ASSERT_TRUE(matrix.isCompressed());
   EXPECT_EQ(matrix.nonZeros(), expected_structure.sum());
-  Eigen::MatrixXi structure = Eigen::MatrixXi::Zero(matrix.rows(), matrix.cols());
+  Eigen::MatrixXi structure =
+      Eigen::MatrixXi::Zero(matrix.rows(), matrix.cols());
   for (int c = 0; c < matrix.cols(); ++c) {
     int previous_row = -1;
     for (int k = matrix.outerIndexPtr()[c]; k < matrix.outerIndexPtr()[c + 1];
@@ -131,10 +133,11 @@ TEST(BlockSparsePattern, RectangularMatchesDenseReference) {
   for (const auto& [rb, cb] : blocks) {
     const int id = pattern.BlockId(rb, cb);
     ASSERT_GE(id, 0);
-    const RowMajorMatrix values = BlockValues(row_sizes[rb], col_sizes[cb], ++seed);
+    const RowMajorMatrix values =
+        BlockValues(row_sizes[rb], col_sizes[cb], ++seed);
     pattern.AddDenseBlock(id, values.data(), matrix.valuePtr());
-    structure.block(row_offsets[rb], col_offsets[cb], row_sizes[rb],
-                    col_sizes[cb])
+    structure
+        .block(row_offsets[rb], col_offsets[cb], row_sizes[rb], col_sizes[cb])
         .setOnes();
     reference.block(row_offsets[rb], col_offsets[cb], row_sizes[rb],
                     col_sizes[cb]) = values;
@@ -212,6 +215,50 @@ TEST(BlockSparsePattern, ReusedPatternIsAssembledAgainFromZero) {
   Eigen::MatrixXd expected = Eigen::MatrixXd::Zero(3, 3);
   expected.block(1, 0, 2, 1) = off_diagonal;
   EXPECT_EQ(Eigen::MatrixXd(second), expected);
+}
+
+// AddTransposeProduct must give bit for bit what the evaluator used to
+// compute: Eigen's aᵀb of small dynamic row-major maps, added through
+// AddDenseBlock. Fixed-size (3×3, depth 3 and 6) and generic blocks,
+// diagonal and off-diagonal, with inexact (non-integer) entries.
+TEST(BlockSparsePattern, AddTransposeProductEqualsEigenProductBitwise) {
+  using MatrixRef = Eigen::Map<RowMajorMatrix>;
+  using ConstMatrixRef = Eigen::Map<const RowMajorMatrix>;
+  for (const std::vector<int>& sizes :
+       {std::vector<int>{3, 3}, std::vector<int>{2, 4}}) {
+    for (int depth : {3, 6, 5}) {
+      BlockSparsePattern pattern(sizes, sizes, /*lower_triangular=*/true);
+      const int diagonal = pattern.AddBlock(1, 1);
+      const int off_diagonal = pattern.AddBlock(1, 0);
+      pattern.AddBlock(0, 0);
+      Eigen::SparseMatrix<double> by_eigen, by_pattern;
+      pattern.Finalize(&by_eigen);
+      pattern.Finalize(&by_pattern);
+      const int rows = sizes[1];
+      RowMajorMatrix a(depth, rows), b(depth, sizes[0]);
+      for (int k = 0; k < depth; ++k) {
+        for (int r = 0; r < rows; ++r) a(k, r) = std::sin(1.0 + 7 * k + r);
+        for (int c = 0; c < sizes[0]; ++c) b(k, c) = std::cos(2.0 + 5 * k + c);
+      }
+      for (int i = 0; i < 2; ++i) {  // twice: adds onto nonzero values
+        for (const auto& [id, right] :
+             {std::make_pair(diagonal, &a), std::make_pair(off_diagonal, &b)}) {
+          const int cols = static_cast<int>(right->cols());
+          std::vector<double> buffer(rows * cols, 0.0);
+          MatrixRef out(buffer.data(), rows, cols);
+          out.noalias() += ConstMatrixRef(a.data(), depth, rows).transpose() *
+                           ConstMatrixRef(right->data(), depth, cols);
+          pattern.AddDenseBlock(id, buffer.data(), by_eigen.valuePtr());
+          pattern.AddTransposeProduct(id, a.data(), right->data(), depth,
+                                      by_pattern.valuePtr());
+        }
+      }
+      for (int k = 0; k < by_eigen.nonZeros(); ++k) {
+        EXPECT_EQ(by_eigen.valuePtr()[k], by_pattern.valuePtr()[k])
+            << "entry " << k << ", depth " << depth;
+      }
+    }
+  }
 }
 
 }  // namespace
