@@ -135,12 +135,23 @@ void AddTransposeProductLoops(int rows, int cols, int depth, bool diagonal,
   if (kRows > 0) rows = kRows;
   if (kCols > 0) cols = kCols;
   if (kDepth > 0) depth = kDepth;
+  // The sums of one column, k outermost so that the rows vectorise; each
+  // sum still runs over k in order.
+  constexpr int kMaxRows = 16;
+  double sums[kMaxRows];
   for (int c = 0; c < cols; ++c) {
     double* column = matrix_values + column_value_index[c];
-    for (int r = diagonal ? c : 0; r < rows; ++r) {
-      double sum = 0.0;
-      for (int k = 0; k < depth; ++k) sum += a[k * rows + r] * b[k * cols + c];
-      column[r] += 0.0 + sum;
+    for (int r0 = 0; r0 < rows; r0 += kMaxRows) {
+      const int r1 = std::min(rows, r0 + kMaxRows);
+      for (int r = r0; r < r1; ++r) sums[r - r0] = 0.0;
+      for (int k = 0; k < depth; ++k) {
+        const double b_kc = b[k * cols + c];
+        const double* a_k = a + k * rows;
+        for (int r = r0; r < r1; ++r) sums[r - r0] += a_k[r] * b_kc;
+      }
+      for (int r = std::max(r0, diagonal ? c : 0); r < r1; ++r) {
+        column[r] += 0.0 + sums[r - r0];
+      }
     }
   }
 }
