@@ -1,5 +1,7 @@
 #include "condensed_kkt_solver.h"
 
+#include <dlfcn.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -17,11 +19,52 @@ double InfNorm(const Vector& v) {
   return v.size() == 0 ? 0.0 : v.lpNorm<Eigen::Infinity>();
 }
 
+// While alive, makes the OpenMP parallel regions opened by the calling
+// thread run on that thread alone (max-active-levels 0, which libgomp
+// keeps per thread; restored on exit). CHOLMOD's supernodal factorisation
+// opens several regions per supernode with a fixed team of 4; on a loaded
+// or small machine waking that team costs more than the work it shares,
+// and a one-thread solve should not start threads at all. The OpenMP
+// runtime is the one CHOLMOD brought into the process, looked up at run
+// time: without one (CHOLMOD built without OpenMP) this does nothing.
+class SerialOpenMpScope {
+ public:
+  explicit SerialOpenMpScope(bool active) {
+    if (!active || Api().get == nullptr || Api().set == nullptr) return;
+    saved_ = Api().get();
+    Api().set(0);
+  }
+  ~SerialOpenMpScope() {
+    if (saved_ >= 0) Api().set(saved_);
+  }
+  SerialOpenMpScope(const SerialOpenMpScope&) = delete;
+  SerialOpenMpScope& operator=(const SerialOpenMpScope&) = delete;
+
+ private:
+  struct Functions {
+    int (*get)() = nullptr;
+    void (*set)(int) = nullptr;
+  };
+  static const Functions& Api() {
+    static const Functions functions = [] {
+      Functions f;
+      f.get = reinterpret_cast<int (*)()>(
+          dlsym(RTLD_DEFAULT, "omp_get_max_active_levels"));
+      f.set = reinterpret_cast<void (*)(int)>(
+          dlsym(RTLD_DEFAULT, "omp_set_max_active_levels"));
+      return f;
+    }();
+    return functions;
+  }
+  int saved_ = -1;
+};
+
 // Owns a cholmod_common and what was allocated with it, so that every exit
 // path frees them.
 class Cholmod {
  public:
-  Cholmod() {
+  // `serial`: see SerialOpenMpScope.
+  explicit Cholmod(bool serial) : serial_(serial) {
     cholmod_start(&common_);
     // Errors are returned through `status`, not printed: a non-positive-
     // definite matrix is an expected outcome of inertia correction.
@@ -43,27 +86,85 @@ class Cholmod {
   Cholmod(const Cholmod&) = delete;
   Cholmod& operator=(const Cholmod&) = delete;
 
-  // Creates the n×n lower-triangular matrix with the given CSC pattern and
-  // analyses it. Returns false when CHOLMOD fails.
+  // Analyses the n×n symmetric matrix S whose lower triangle has the given
+  // CSC pattern (sorted, diagonal included) and creates CHOLMOD's matrix
+  // for it. CHOLMOD's fill-reducing ordering P is computed once, here, and
+  // the matrix is then stored already permuted, P S Pᵀ, with a factor
+  // analysed in the natural order: cholmod_factorize then works on our
+  // array directly, where with the ordering inside the factor it builds
+  // one or two permuted transposes (new memory the size of S) at every
+  // factorisation. The stored layout is the one those transposes produce
+  // (found by transposing entry indices once), so that the factorisation
+  // sees the same entries in the same order and computes the same factor
+  // bit for bit. `entry_positions` receives, for each entry of the given
+  // pattern, its index in values(). Returns false when CHOLMOD fails.
   bool Analyze(int n, const std::vector<int>& column_starts,
-               const std::vector<int>& rows) {
-    matrix_ = cholmod_allocate_sparse(n, n, rows.size(), /*sorted=*/1,
-                                      /*packed=*/1, /*stype=*/-1, CHOLMOD_REAL,
-                                      &common_);
+               const std::vector<int>& rows,
+               std::vector<int>* entry_positions) {
+    const size_t nnz = rows.size();
+    cholmod_sparse* indices =
+        cholmod_allocate_sparse(n, n, nnz, /*sorted=*/1, /*packed=*/1,
+                                /*stype=*/-1, CHOLMOD_REAL, &common_);
+    if (indices == nullptr) return false;
+    std::copy(column_starts.begin(), column_starts.end(),
+              static_cast<int*>(indices->p));
+    std::copy(rows.begin(), rows.end(), static_cast<int*>(indices->i));
+    double* index_values = static_cast<double*>(indices->x);
+    for (size_t p = 0; p < nnz; ++p) index_values[p] = static_cast<double>(p);
+    cholmod_factor* ordering = cholmod_analyze(indices, &common_);
+    if (ordering == nullptr || common_.status != CHOLMOD_OK) {
+      if (ordering != nullptr) cholmod_free_factor(&ordering, &common_);
+      cholmod_free_sparse(&indices, &common_);
+      return false;
+    }
+    const int* perm = static_cast<const int*>(ordering->Perm);
+    permutation_.assign(perm, perm + n);
+    supernodal_ = ordering->is_super != 0;
+    cholmod_free_factor(&ordering, &common_);
+    // What cholmod_factorize does to a lower-triangular input with the
+    // ordering in the factor: triu(P S Pᵀ) for the simplicial LDLᵀ, and
+    // that transposed again, tril(P S Pᵀ), for the supernodal LLᵀ.
+    cholmod_sparse* upper = cholmod_ptranspose(indices, 2, permutation_.data(),
+                                               nullptr, 0, &common_);
+    cholmod_free_sparse(&indices, &common_);
+    if (upper == nullptr) return false;
+    if (supernodal_) {
+      matrix_ = cholmod_ptranspose(upper, 2, nullptr, nullptr, 0, &common_);
+      cholmod_free_sparse(&upper, &common_);
+    } else {
+      matrix_ = upper;
+    }
     rhs_ = cholmod_allocate_dense(n, 1, n, CHOLMOD_REAL, &common_);
     if (matrix_ == nullptr || rhs_ == nullptr) return false;
-    std::copy(column_starts.begin(), column_starts.end(),
-              static_cast<int*>(matrix_->p));
-    std::copy(rows.begin(), rows.end(), static_cast<int*>(matrix_->i));
-    std::fill_n(values(), rows.size(), 0.0);
+    const int* starts = static_cast<const int*>(matrix_->p);
+    const int* permuted_rows = static_cast<const int*>(matrix_->i);
+    entry_positions->assign(nnz, -1);
+    diagonal_positions_.assign(n, -1);
+    for (int j = 0; j < n; ++j) {
+      for (int p = starts[j]; p < starts[j + 1]; ++p) {
+        (*entry_positions)[static_cast<size_t>(values()[p])] = p;
+        if (permuted_rows[p] == j) diagonal_positions_[j] = p;
+      }
+    }
+    std::fill_n(values(), nnz, 0.0);
+
+    // Analyse P S Pᵀ as it is: natural order, no postorder (P already
+    // holds CHOLMOD's postorder).
+    common_.nmethods = 1;
+    common_.method[0].ordering = CHOLMOD_NATURAL;
+    common_.postorder = 0;
     factor_ = cholmod_analyze(matrix_, &common_);
-    return factor_ != nullptr && common_.status == CHOLMOD_OK;
+    return factor_ != nullptr && common_.status == CHOLMOD_OK &&
+           (factor_->is_super != 0) == supernodal_;
   }
 
   double* values() { return static_cast<double*>(matrix_->x); }
 
-  enum class Factorization { kPositiveDefinite, kNotPositiveDefinite,
-                             kNearlySingular };
+  enum class Factorization {
+    kPositiveDefinite,
+    kNotPositiveDefinite,
+    kNearlySingular
+  };
 
   // Factors matrix + δI. Not positive definite: CHOLMOD met a non-positive
   // pivot. Nearly singular: some pivot L_kk² is at most
@@ -73,13 +174,16 @@ class Cholmod {
   // mistaken for a singular one.
   Factorization Factorize(double delta, double pivot_relative_tolerance) {
     double beta[2] = {delta, 0.0};
-    const int ok =
-        cholmod_factorize_p(matrix_, beta, nullptr, 0, factor_, &common_);
-    if (!ok || common_.status != CHOLMOD_OK ||
-        factor_->minor < factor_->n) {
+    int ok = 0;
+    {
+      const SerialOpenMpScope serial(serial_);
+      ok = cholmod_factorize_p(matrix_, beta, nullptr, 0, factor_, &common_);
+    }
+    if (!ok || common_.status != CHOLMOD_OK || factor_->minor < factor_->n) {
       return Factorization::kNotPositiveDefinite;
     }
     ComputeMatrixDiagonal();
+    // The identity: matrix_ is stored permuted (see Analyze).
     const int* permutation = static_cast<const int*>(factor_->Perm);
     // A simplicial LDLᵀ factor succeeds on indefinite matrices: a negative
     // D_kk is "not positive definite" as much as CHOLMOD's own failure.
@@ -97,27 +201,26 @@ class Cholmod {
 
   // b ← (matrix + δI)⁻¹ b for the last successful Factorize.
   bool SolveInPlace(Vector* b) {
-    std::copy_n(b->data(), b->size(), static_cast<double*>(rhs_->x));
-    if (!cholmod_solve2(CHOLMOD_A, factor_, rhs_, nullptr, &solution_,
-                        nullptr, &work_y_, &work_e_, &common_)) {
+    // (P S Pᵀ) y = P b, b ← Pᵀ y.
+    double* rhs = static_cast<double*>(rhs_->x);
+    const int n = static_cast<int>(b->size());
+    for (int k = 0; k < n; ++k) rhs[k] = (*b)[permutation_[k]];
+    if (!cholmod_solve2(CHOLMOD_A, factor_, rhs_, nullptr, &solution_, nullptr,
+                        &work_y_, &work_e_, &common_)) {
       return false;
     }
-    std::copy_n(static_cast<const double*>(solution_->x), b->size(),
-                b->data());
+    const double* y = static_cast<const double*>(solution_->x);
+    for (int k = 0; k < n; ++k) (*b)[permutation_[k]] = y[k];
     return true;
   }
 
  private:
   void ComputeMatrixDiagonal() {
     const int n = static_cast<int>(matrix_->ncol);
-    const int* column_starts = static_cast<const int*>(matrix_->p);
-    const int* rows = static_cast<const int*>(matrix_->i);
     const double* x = values();
     diagonal_.assign(n, 0.0);
     for (int j = 0; j < n; ++j) {
-      // Lower triangle, sorted: the diagonal is each column's first entry.
-      const int p = column_starts[j];
-      if (p < column_starts[j + 1] && rows[p] == j) diagonal_[j] = x[p];
+      if (diagonal_positions_[j] >= 0) diagonal_[j] = x[diagonal_positions_[j]];
     }
   }
 
@@ -149,6 +252,7 @@ class Cholmod {
     }
   }
 
+  const bool serial_;
   cholmod_common common_;
   cholmod_sparse* matrix_ = nullptr;
   cholmod_factor* factor_ = nullptr;
@@ -157,6 +261,12 @@ class Cholmod {
   cholmod_dense* work_y_ = nullptr;
   cholmod_dense* work_e_ = nullptr;
   std::vector<double> diagonal_;
+  // Index in values() of each diagonal entry (−1 where there is none).
+  std::vector<int> diagonal_positions_;
+  // CHOLMOD's fill-reducing ordering: row k of matrix_ is row
+  // permutation_[k] of S.
+  std::vector<int> permutation_;
+  bool supernodal_ = false;
 };
 
 class CondensedKktSolver final : public KktSolver {
@@ -168,6 +278,7 @@ class CondensedKktSolver final : public KktSolver {
         m_(static_cast<int>(jacobian.rows())),
         hessian_nonzeros_(hessian.nonZeros()),
         jacobian_nonzeros_(jacobian.nonZeros()),
+        cholmod_(options.num_threads <= 1),
         mask_(m_) {}
 
   bool Initialize(const SparseMatrix& hessian, const SparseMatrix& jacobian,
@@ -175,11 +286,17 @@ class CondensedKktSolver final : public KktSolver {
     std::vector<int> column_starts;
     std::vector<int> rows;
     BuildPattern(hessian, jacobian, &column_starts, &rows);
-    if (!cholmod_.Analyze(n_, column_starts, rows)) {
-      *error = "KktSolver: CHOLMOD's symbolic analysis of the condensed "
-               "system failed.";
+    std::vector<int> entry_positions;
+    if (!cholmod_.Analyze(n_, column_starts, rows, &entry_positions)) {
+      *error =
+          "KktSolver: CHOLMOD's symbolic analysis of the condensed "
+          "system failed.";
       return false;
     }
+    for (int& position : hessian_to_matrix_) {
+      position = entry_positions[position];
+    }
+    for (int& position : pair_to_matrix_) position = entry_positions[position];
     return true;
   }
 
@@ -197,10 +314,10 @@ class CondensedKktSolver final : public KktSolver {
     // Without primal unknowns there is nothing to condense.
     const bool condensed_may_work =
         n_ > 0 && !(m_ > 0 && full_kkt_threshold_mu_ > 0.0 &&
-          mu <= full_kkt_threshold_mu_);
+                    mu <= full_kkt_threshold_mu_);
     if (condensed_may_work) {
-      const Outcome outcome = SolveCondensed(hessian, jacobian, active, mu,
-                                             r_x, r_lambda, dx, dlambda, stats);
+      const Outcome outcome = SolveCondensed(hessian, jacobian, active, mu, r_x,
+                                             r_lambda, dx, dlambda, stats);
       if (outcome == Outcome::kSolved) return true;
       // S(δ) ≻ 0 exactly when K(δ) has the right inertia, so no δ would
       // work for the full system either.
@@ -219,18 +336,46 @@ class CondensedKktSolver final : public KktSolver {
       }
       full_kkt_threshold_mu_ = std::max(full_kkt_threshold_mu_, mu);
     }
-    return SolveFull(hessian, jacobian, active, mu, r_x, r_lambda, dx,
-                     dlambda, stats, error);
+    return SolveFull(hessian, jacobian, active, mu, r_x, r_lambda, dx, dlambda,
+                     stats, error);
   }
 
  private:
   enum class Outcome { kSolved, kNoInertia, kInaccurate };
+
+  // Whether every column of the (sorted, lower-triangular) H starts with
+  // its diagonal entry.
+  static bool HasLeadingDiagonal(const SparseMatrix& hessian) {
+    const int* starts = hessian.outerIndexPtr();
+    const int* rows = hessian.innerIndexPtr();
+    for (int j = 0; j < hessian.cols(); ++j) {
+      if (starts[j] == starts[j + 1] || rows[starts[j]] != j) return false;
+    }
+    return true;
+  }
 
   // S's pattern: the lower triangles of H, of every JᵢᵀJᵢ (i a row of J)
   // and the diagonal. Fills the maps from H's entries and from the pairs of
   // entries of each row of J to positions in S's value array.
   void BuildPattern(const SparseMatrix& hessian, const SparseMatrix& jacobian,
                     std::vector<int>* column_starts, std::vector<int>* rows) {
+    if (m_ == 0 && hessian.isCompressed() && HasLeadingDiagonal(hessian)) {
+      // S = H + δI has H's own pattern: nothing to merge or sort.
+      column_starts->assign(hessian.outerIndexPtr(),
+                            hessian.outerIndexPtr() + n_ + 1);
+      rows->assign(hessian.innerIndexPtr(),
+                   hessian.innerIndexPtr() + hessian.nonZeros());
+      hessian_to_matrix_.resize(hessian.nonZeros());
+      for (int k = 0; k < static_cast<int>(hessian.nonZeros()); ++k) {
+        hessian_to_matrix_[k] = k;
+      }
+      pair_starts_.assign(1, 0);
+      pair_first_.clear();
+      pair_second_.clear();
+      pair_to_matrix_.clear();
+      num_matrix_values_ = static_cast<int>(hessian.nonZeros());
+      return;
+    }
     // J's entries grouped by row, each as (column, index in J's values).
     std::vector<int> row_starts(m_ + 1, 0);
     for (int j = 0; j < n_; ++j) {
@@ -325,8 +470,8 @@ class CondensedKktSolver final : public KktSolver {
           "differs from the one the solver was created with.";
       return false;
     }
-    return ValidateKktSolveArguments(n_, m_, hessian, jacobian, active, mu,
-                                     r_x, r_lambda, dx, dlambda, error);
+    return ValidateKktSolveArguments(n_, m_, hessian, jacobian, active, mu, r_x,
+                                     r_lambda, dx, dlambda, error);
   }
 
   // S(0) = H + J_Aᵀ J_A / μ into CHOLMOD's value array.
@@ -423,7 +568,8 @@ class CondensedKktSolver final : public KktSolver {
     Vector candidate;
     Vector candidate_residual;
     int steps = 0;
-    while (residual_norm > target && steps < options_.max_num_refinement_steps) {
+    while (residual_norm > target &&
+           steps < options_.max_num_refinement_steps) {
       if (!ApplyInverse(jacobian, &residual)) break;
       candidate = solution - residual;
       MultiplyKkt(hessian, jacobian, mask_, mu_, delta, candidate,
