@@ -534,6 +534,7 @@ void Evaluator::Assemble(bool derivatives) {
 bool Evaluator::EvaluateValues(const double* x, double* cost,
                                Vector* constraints, std::string* error) {
   if (!EvaluateBlocks(x, /*derivatives=*/false, nullptr, error)) return false;
+  if (objective_scale_ != 1.0) cost_ *= objective_scale_;
   *cost = cost_;
   *constraints = constraints_;
   return true;
@@ -541,7 +542,22 @@ bool Evaluator::EvaluateValues(const double* x, double* cost,
 
 bool Evaluator::EvaluateDerivatives(const double* x, const Vector& multipliers,
                                     std::string* error) {
-  return EvaluateBlocks(x, /*derivatives=*/true, &multipliers, error);
+  if (objective_scale_ == 1.0) {
+    return EvaluateBlocks(x, /*derivatives=*/true, &multipliers, error);
+  }
+  // The scaled problem's Lagrangian sF + c·λ is s times the original one
+  // at λ/s, so its Hessian is s·H(λ/s): evaluate at λ/s and scale.
+  const Vector unscaled = multipliers / objective_scale_;
+  if (!EvaluateBlocks(x, /*derivatives=*/true, &unscaled, error)) {
+    return false;
+  }
+  cost_ *= objective_scale_;
+  gradient_ *= objective_scale_;
+  double* values = hessian_.valuePtr();
+  for (Eigen::Index k = 0; k < hessian_.nonZeros(); ++k) {
+    values[k] *= objective_scale_;
+  }
+  return true;
 }
 
 bool Evaluator::Plus(const double* x, const double* dx, double* x_plus) const {

@@ -63,6 +63,13 @@ class Evaluator {
 
   double time_in_seconds() const { return time_in_seconds_; }
 
+  // From the next evaluation on, the objective F (residual blocks and
+  // objective terms) is multiplied by `scale` > 0: cost, gradient and
+  // Hessian are those of sF, and the multipliers given to
+  // EvaluateDerivatives are those of the scaled problem.
+  void set_objective_scale(double scale) { objective_scale_ = scale; }
+  double objective_scale() const { return objective_scale_; }
+
  private:
   struct BlockState;
   struct Pair;
@@ -116,6 +123,7 @@ class Evaluator {
   SparseMatrix jacobian_;
   SparseMatrix hessian_;
   double time_in_seconds_ = 0.0;
+  double objective_scale_ = 1.0;
 };
 
 }  // namespace proxnlp::internal

@@ -92,9 +92,35 @@ class PdalMinimizer {
     }
   }
 
-  // F(x) + Σ h_b(c_b) over penalty blocks: the objective users see.
+  // F(x) + Σ h_b(c_b) over penalty blocks: the objective users see (the
+  // evaluator's cost is s·F under objective scaling).
   double Objective(double cost, const Vector& c) const {
-    return projector_.has_penalties() ? cost + projector_.Penalty(c) : cost;
+    const double unscaled = cost / evaluator_->objective_scale();
+    return projector_.has_penalties() ? unscaled + projector_.Penalty(c)
+                                      : unscaled;
+  }
+
+  // Gradient-based objective scaling, as IPOPT's: with a gradient at x₀
+  // above objective_scaling_max_gradient, the minimizer works on sF with
+  // s = max_gradient/‖∇F(x₀)‖∞ (and multipliers sλ), so that penalty,
+  // tolerances and regularization meet an objective of moderate slope.
+  // Without constraint rows scaling changes nothing that matters (the
+  // Newton step is scale-invariant), and with penalty blocks it would
+  // change the problem (s F + h ≠ s (F + h)), so it is applied to neither.
+  bool ScaleObjective(std::string* error) {
+    const double max_gradient = options_.objective_scaling_max_gradient;
+    if (max_gradient <= 0.0 || m_ == 0 || projector_.has_penalties()) {
+      return true;
+    }
+    const double gradient = InfNorm(evaluator_->gradient());
+    if (!(gradient > max_gradient) || !std::isfinite(gradient)) return true;
+    const double scale = max_gradient / gradient;
+    evaluator_->set_objective_scale(scale);
+    summary_->objective_scale = scale;
+    lambda_ *= scale;
+    lambda_e_ *= scale;
+    ResetTolerances();
+    return Evaluate(error);
   }
 
   // Without the proximal term: these are the original problem's residuals.
@@ -102,10 +128,12 @@ class PdalMinimizer {
                                    const Vector& lambda) const {
     Vector g = evaluator_->gradient();
     if (m_ > 0) g.noalias() += evaluator_->jacobian().transpose() * lambda;
+    // In the user's units: under objective scaling g is s(∇F + Jᵀλ/s).
+    const double scale = evaluator_->objective_scale();
     // c = prox_h(c + λ) ⟺ λ ∈ ∂h(c); for an indicator, prox_h = Π_C.
     Vector projected;
-    projector_.Prox(c + lambda, 1.0, &projected);
-    return {InfNorm(g), InfNorm(c - projected)};
+    projector_.Prox(c + lambda / scale, 1.0, &projected);
+    return {InfNorm(g) / scale, InfNorm(c - projected)};
   }
 
   // x ⊖ x_e, scaled by ρ: the gradient of the proximal term (zero without).
@@ -145,10 +173,15 @@ class PdalMinimizer {
     return g;
   }
 
+  // The inner tolerance ω applies to the scaled Lagrangian gradient.
+  double ScaledDualTolerance() const {
+    return options_.dual_tolerance * evaluator_->objective_scale();
+  }
+
   void ResetTolerances() {
     eta_ = std::max(options_.eta_init * std::pow(mu_, 0.1),
                     options_.primal_tolerance);
-    omega_ = std::max(options_.omega_init * mu_, options_.dual_tolerance);
+    omega_ = std::max(options_.omega_init * mu_, ScaledDualTolerance());
   }
 
   // Appends the log row of the current iterate and updates the summary.
@@ -332,7 +365,7 @@ bool PdalMinimizer::UpdateOuterLoop(const Vector& c, double violation,
       eta_ = std::max(eta_ * std::pow(mu_, options_.eta_exponent),
                       options_.primal_tolerance);
       omega_ = std::max(omega_ * std::pow(mu_, options_.omega_exponent),
-                        options_.dual_tolerance);
+                        ScaledDualTolerance());
       x_e_ = x_;
       // With μ fixed the multiplier iteration converges only linearly, at
       // a rate proportional to μ; shrinking μ on success too makes it
@@ -614,6 +647,11 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
               "Evaluation at the initial point failed: " + error);
     return;
   }
+  if (!ScaleObjective(&error)) {
+    Terminate(TerminationType::FAILURE,
+              "Evaluation at the initial point failed: " + error);
+    return;
+  }
   summary_->initial_cost =
       Objective(evaluator_->cost(), evaluator_->constraints());
   if (quasi_newton_) WriteQuasiNewtonHessian();
@@ -649,7 +687,7 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
         RecordIteration(iteration, outer_iterations, c, violation,
                         kkt_residuals, step, now, &previous_iteration_end);
     result->x = x_;
-    result->multipliers = *certificate;
+    result->multipliers = *certificate / evaluator_->objective_scale();
 
     if (violation <= options_.primal_tolerance &&
         kkt_residuals.complementarity <= options_.primal_tolerance &&

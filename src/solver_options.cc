@@ -115,6 +115,10 @@ bool Solver::Options::IsValid(std::string* error) const {
   check.Positive("dual_tolerance", dual_tolerance);
   check.NonNegative("function_tolerance", function_tolerance);
   check.Finite("function_tolerance", function_tolerance);
+  check.NonNegative("objective_scaling_max_gradient",
+                    objective_scaling_max_gradient);
+  check.Finite("objective_scaling_max_gradient",
+               objective_scaling_max_gradient);
 
   // Newton step.
   check.Require(IsKnown(hessian_approximation),

@@ -146,6 +146,9 @@ std::string Solver::Summary::FullReport() const {
         NonNegativeScientific(dual_infeasibility));
     Row(&report, "Complementarity", NonNegativeScientific(complementarity));
     Row(&report, "Final mu", NonNegativeScientific(final_mu));
+    if (objective_scale != 1.0) {
+      Row(&report, "Objective scale", Scientific(objective_scale));
+    }
     report += "\n";
 
     report += "Iterations:\n";

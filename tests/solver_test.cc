@@ -629,6 +629,50 @@ TEST(SolverTest, FunctionToleranceIsIgnoredWithConstraintRows) {
   EXPECT_LE(summary.dual_infeasibility, options.dual_tolerance);
 }
 
+// 1e4 (x − 3)² as a Ceres residual, and x ≤ 1: x* = 1, λ* = 2e4 (3 − 1).
+struct SteepParabola {
+  template <typename T>
+  bool operator()(const T* x, T* r) const {
+    r[0] = std::sqrt(2e4) * (x[0] - 3.0);
+    return true;
+  }
+};
+struct AtMostOne {
+  template <typename T>
+  bool operator()(const T* x, T* c) const {
+    c[0] = x[0] - 1.0;
+    return true;
+  }
+};
+
+TEST(SolverTest, ObjectiveScalingKeepsTheUsersUnits) {
+  for (double max_gradient : {0.0, 100.0}) {
+    double x = 0.0;
+    Problem problem;
+    problem.objective()->AddResidualBlock(
+        new ceres::AutoDiffCostFunction<SteepParabola, 1, 1>(
+            new SteepParabola),
+        nullptr, &x);
+    const ConstraintBlockId id = problem.AddInequalityConstraintBlock(
+        new AutoDiffFunction<AtMostOne, 1, 1>(new AtMostOne), &x);
+    Solver::Options options = TightOptions();
+    options.objective_scaling_max_gradient = max_gradient;
+    Solver::Summary summary;
+    Solve(options, &problem, &summary);
+    ASSERT_EQ(summary.termination_type, TerminationType::CONVERGENCE)
+        << max_gradient << "\n"
+        << summary.FullReport();
+    // ∇F(0) = −6e4: scaled by 100/6e4 when enabled.
+    EXPECT_NEAR(summary.objective_scale,
+                max_gradient > 0.0 ? 100.0 / 6e4 : 1.0, 1e-12);
+    EXPECT_NEAR(x, 1.0, 1e-9);
+    EXPECT_NEAR(problem.GetMultipliers(id)[0], 4e4, 1e-5);
+    EXPECT_NEAR(summary.initial_cost, 9e4, 1e-6);
+    EXPECT_NEAR(summary.final_cost, 4e4, 1e-5);
+    EXPECT_LE(summary.dual_infeasibility, options.dual_tolerance);
+  }
+}
+
 // --- Poses with quaternion blocks and equality constraints -------------------
 
 // Relative-pose error between poses a and b (positions p, unit quaternions q

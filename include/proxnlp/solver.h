@@ -41,6 +41,17 @@ struct Solver {
     /// Ignored when the problem has constraint rows, where a stalled
     /// objective does not imply a KKT point.
     double function_tolerance = 0.0;
+    /// Objective scaling, as IPOPT's nlp_scaling_max_gradient: when the
+    /// problem has constraint rows and ‖∇F(x₀)‖∞ exceeds this, the solver
+    /// works on s·F with s = objective_scaling_max_gradient / ‖∇F(x₀)‖∞
+    /// (multipliers scale with it). Everything reported, and every
+    /// tolerance, stays in the user's units. Not applied with L1PenaltySet
+    /// blocks. 0 (the default) disables it. Measured (docs/benchmarks.md,
+    /// "Tuning"): at 100, IPOPT's value, the Hock–Schittkowski set needs
+    /// half the iterations in all and solves one problem more, but the
+    /// double-pendulum swing-up needs 598 iterations instead of 414, since
+    /// a smaller objective against the same μ makes the penalty stiffer.
+    double objective_scaling_max_gradient = 0.0;
 
     // --- Newton step -------------------------------------------------------
 
@@ -158,6 +169,9 @@ struct Solver {
     double complementarity = -1.0;
     /// Final penalty parameter μ.
     double final_mu = -1.0;
+    /// The objective scale s the solver worked with (1 when unscaled; see
+    /// Options::objective_scaling_max_gradient).
+    double objective_scale = 1.0;
 
     /// Newton iterations, over all outer iterations.
     int num_iterations = 0;
