@@ -707,10 +707,13 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
         step.step_size == 1.0 &&
         std::abs(previous_cost - cost) <=
             options_.function_tolerance * std::abs(previous_cost)) {
+      const double relative_change =
+          previous_cost == 0.0
+              ? 0.0
+              : std::abs(previous_cost - cost) / std::abs(previous_cost);
       Terminate(TerminationType::CONVERGENCE,
                 "Function tolerance reached: |cost change| / |cost| = " +
-                    std::to_string(std::abs(previous_cost - cost) /
-                                   std::abs(previous_cost)) +
+                    std::to_string(relative_change) +
                     " <= function_tolerance.");
       for (IterationCallback* callback : options_.callbacks) (*callback)(row);
       break;
