@@ -235,6 +235,13 @@ class PdalMinimizer {
     summary_->message = message;
   }
 
+  // CONVERGENCE at `row`. The callbacks see the converged iterate too;
+  // there is nothing left for their answer to stop.
+  void Converge(const std::string& message, const IterationSummary& row) {
+    Terminate(TerminationType::CONVERGENCE, message);
+    for (IterationCallback* callback : options_.callbacks) (*callback)(row);
+  }
+
   const Solver::Options& options_;
   const LinearSolverType solver_type_;
   const Program& program_;
@@ -692,30 +699,23 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
     if (violation <= options_.primal_tolerance &&
         kkt_residuals.complementarity <= options_.primal_tolerance &&
         kkt_residuals.dual <= options_.dual_tolerance) {
-      Terminate(TerminationType::CONVERGENCE,
-                "Primal and dual infeasibility below tolerance.");
-      // The callbacks see the converged iterate too; there is nothing left
-      // for their answer to stop.
-      for (IterationCallback* callback : options_.callbacks) (*callback)(row);
+      Converge("Primal and dual infeasibility below tolerance.", row);
       break;
     }
     // Ceres's rule, where it means the same: with no constraint row the
     // cost is the merit. Only full steps count, since a step the line
     // search cut short changes the cost little for another reason.
     const double cost = evaluator_->cost();
+    const double cost_change = std::abs(previous_cost - cost);
     if (m_ == 0 && options_.function_tolerance > 0.0 && iteration > 0 &&
         step.step_size == 1.0 &&
-        std::abs(previous_cost - cost) <=
-            options_.function_tolerance * std::abs(previous_cost)) {
+        cost_change <= options_.function_tolerance * std::abs(previous_cost)) {
       const double relative_change =
-          previous_cost == 0.0
-              ? 0.0
-              : std::abs(previous_cost - cost) / std::abs(previous_cost);
-      Terminate(TerminationType::CONVERGENCE,
-                "Function tolerance reached: |cost change| / |cost| = " +
-                    std::to_string(relative_change) +
-                    " <= function_tolerance.");
-      for (IterationCallback* callback : options_.callbacks) (*callback)(row);
+          previous_cost == 0.0 ? 0.0 : cost_change / std::abs(previous_cost);
+      Converge("Function tolerance reached: |cost change| / |cost| = " +
+                   std::to_string(relative_change) +
+                   " <= function_tolerance.",
+               row);
       break;
     }
     previous_cost = cost;
