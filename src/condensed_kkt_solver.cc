@@ -506,8 +506,10 @@ class CondensedKktSolver final : public KktSolver {
     const double growth = previous > 0.0
                               ? options_.regularization_increase_factor
                               : options_.first_regularization_increase_factor;
-    double trial = previous / 3.0;
-    if (trial < options_.min_regularization) trial = 0.0;
+    // δ = 0 first, then δ_prev/3 (when that is at least δ_min).
+    double resume = previous / 3.0;
+    if (resume < options_.min_regularization) resume = 0.0;
+    double trial = 0.0;
     while (trial <= options_.max_regularization) {
       ++stats->num_factorizations;
       const Cholmod::Factorization factorization =
@@ -520,7 +522,11 @@ class CondensedKktSolver final : public KktSolver {
           any_active) {
         return Outcome::kInaccurate;
       }
-      trial = trial == 0.0 ? options_.min_regularization : trial * growth;
+      if (trial == 0.0 && resume > 0.0) {
+        trial = resume;
+      } else {
+        trial = trial == 0.0 ? options_.min_regularization : trial * growth;
+      }
     }
     return Outcome::kNoInertia;
   }
@@ -546,6 +552,7 @@ class CondensedKktSolver final : public KktSolver {
                          const std::vector<bool>& active, double mu,
                          const Vector& r_x, const Vector& r_lambda, Vector* dx,
                          Vector* dlambda, KktSolveStats* stats) {
+    last_solve_ = LastSolve::kNone;
     for (int i = 0; i < m_; ++i) mask_[i] = active[i] ? 1.0 : 0.0;
     mu_ = mu;
     AssembleCondensed(hessian, jacobian);
@@ -587,6 +594,7 @@ class CondensedKktSolver final : public KktSolver {
       return Outcome::kInaccurate;
     }
     previous_regularization_ = delta;
+    last_solve_ = LastSolve::kCondensed;
     stats->regularization = delta;
     stats->num_refinement_steps = steps;
     stats->residual_norm = residual_norm;
@@ -606,13 +614,37 @@ class CondensedKktSolver final : public KktSolver {
       full_ = KktSolver::Create(full_options, hessian, jacobian, error);
       if (full_ == nullptr) return false;
     }
+    last_solve_ = LastSolve::kNone;
     const int condensed_factorizations = stats->num_factorizations;
     const bool solved = full_->Solve(hessian, jacobian, active, mu, r_x,
                                      r_lambda, dx, dlambda, stats, error);
     stats->num_factorizations += condensed_factorizations;
     stats->used_condensed_system = false;
+    if (solved) last_solve_ = LastSolve::kFull;
     return solved;
   }
+
+ public:
+  bool ApplyLastFactorization(const SparseMatrix& jacobian,
+                              Vector* z) override {
+    switch (last_solve_) {
+      case LastSolve::kCondensed:
+        return z->size() == n_ + m_ && ApplyInverse(jacobian, z);
+      case LastSolve::kFull:
+        return full_->ApplyLastFactorization(jacobian, z);
+      case LastSolve::kNone:
+        break;
+    }
+    return false;
+  }
+
+  double last_factorization_regularization() const override {
+    return last_solve_ == LastSolve::kFull
+               ? full_->last_factorization_regularization()
+               : previous_regularization_;
+  }
+
+ private:
 
   std::string NoInertiaMessage() const {
     return "KktSolver: no regularization up to max_regularization = " +
@@ -637,15 +669,18 @@ class CondensedKktSolver final : public KktSolver {
   std::vector<int> pair_second_;
   std::vector<int> pair_to_matrix_;
 
-  // State carried between Solve calls: the δ of the last condensed solve,
-  // the fallback solver once created, and the largest μ at which the
-  // condensed solve was too inaccurate (0 while it never was).
-  double previous_regularization_ = 0.0;
+  // State carried between Solve calls: the δ of the last condensed solve
+  // (previous_regularization_), the fallback solver once created, and the
+  // largest μ at which the condensed solve was too inaccurate (0 while it
+  // never was).
   std::unique_ptr<KktSolver> full_;
   double full_kkt_threshold_mu_ = 0.0;
 
   Vector mask_;
   double mu_ = 0.0;
+  // Which factorisation the last successful Solve left behind.
+  enum class LastSolve { kNone, kCondensed, kFull };
+  LastSolve last_solve_ = LastSolve::kNone;
 };
 
 }  // namespace

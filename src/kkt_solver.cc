@@ -36,6 +36,7 @@
 #include "Eigen/SparseCholesky"
 #include "Eigen/SparseCore"
 #include "condensed_kkt_solver.h"
+#include "preconditioned_gmres.h"
 
 namespace proxnlp::internal {
 namespace {
@@ -140,6 +141,7 @@ class KktSolverBase : public KktSolver {
       return true;
     }
 
+    has_factorization_ = false;
     for (int i = 0; i < m_; ++i) mask_[i] = active[i] ? 1.0 : 0.0;
     mu_ = mu;
     PrepareScales(hessian, jacobian);
@@ -162,9 +164,17 @@ class KktSolverBase : public KktSolver {
     Refine(hessian, jacobian, delta, rhs, &solution, stats);
 
     previous_regularization_ = delta;
+    has_factorization_ = true;
     *dx = solution.head(n_);
     *dlambda = solution.tail(m_);
     return true;
+  }
+
+  bool ApplyLastFactorization(const SparseMatrix& /*jacobian*/,
+                              Vector* z) final {
+    if (!has_factorization_ || z->size() != n_ + m_) return false;
+    SolveInPlace(z);
+    return z->allFinite();
   }
 
  protected:
@@ -234,23 +244,26 @@ class KktSolverBase : public KktSolver {
     }
   }
 
-  // Inertia correction. The first trial is δ = 0 when the previous
-  // successful δ was 0 or has decayed below δ_min (δ_prev/3 < δ_min), and
-  // δ_prev/3 otherwise: the needed δ usually changes slowly between Newton
-  // iterations, so starting near it saves factorisations, and letting it
-  // decay to 0 restores the exact Newton step once the curvature is
-  // positive again. After a failure at δ = 0 the next trial is δ_min; after
-  // a failure at δ > 0, δ grows by regularization_increase_factor, or by
-  // the larger first_regularization_increase_factor when there is no
-  // previous δ, since then nothing is known about its size.
+  // Inertia correction, as IPOPT's: the first trial is always δ = 0, so
+  // that the exact Newton step is taken whenever the curvature allows (a
+  // remembered δ that only decays by 3 per iteration made the steps crawl
+  // for several iterations after one nonconvex point: HS 5, 15, 92). After
+  // a failure at δ = 0 the next trial is δ_prev/3 when that is at least
+  // δ_min (the needed δ usually changes slowly between Newton iterations),
+  // δ_min otherwise; after a failure at δ > 0, δ grows by
+  // regularization_increase_factor, or by the larger
+  // first_regularization_increase_factor when there is no previous δ,
+  // since then nothing is known about its size.
   bool FindRegularization(KktSolveStats* stats, double* delta,
                           std::string* error) {
     const double previous = previous_regularization_;
     const double growth = previous > 0.0
                               ? options_.regularization_increase_factor
                               : options_.first_regularization_increase_factor;
-    double trial = previous / 3.0;
-    if (trial < options_.min_regularization) trial = 0.0;
+    // δ = 0 first, then δ_prev/3 (when that is at least δ_min).
+    double resume = previous / 3.0;
+    if (resume < options_.min_regularization) resume = 0.0;
+    double trial = 0.0;
 
     Vector pivots;
     std::string last_outcome;
@@ -271,7 +284,11 @@ class KktSolverBase : public KktSolver {
                        InertiaString(num_positive, num_negative, num_zero) +
                        ", need " + InertiaString(n_, m_, 0);
       }
-      trial = trial == 0.0 ? options_.min_regularization : trial * growth;
+      if (trial == 0.0 && resume > 0.0) {
+        trial = resume;
+      } else {
+        trial = trial == 0.0 ? options_.min_regularization : trial * growth;
+      }
     }
     *error = "KktSolver: no regularization up to max_regularization = " +
              std::to_string(options_.max_regularization) +
@@ -350,15 +367,17 @@ class KktSolverBase : public KktSolver {
   const int m_;
   const SparsityPattern hessian_pattern_;
   const SparsityPattern jacobian_pattern_;
-  // The only state carried between Solve calls: the δ of the last
-  // successful solve, which seeds the next inertia correction.
-  double previous_regularization_ = 0.0;
+  // State carried between Solve calls: the δ of the last successful solve
+  // (previous_regularization_, which seeds the next inertia correction) and
+  // its factorisation (for SolveWithLastFactorization).
 
   // Per-Solve scratch, kept to avoid reallocation.
   Vector hessian_diagonal_;
   Vector off_diagonal_row_max_;
   Vector mask_;  // 1 for an active row, 0 otherwise.
   double mu_ = 0.0;
+  // A Solve succeeded, so the factor holds K(δ) of that solve.
+  bool has_factorization_ = false;
 };
 
 // Assembles the dense (n+m)² K and factors it with Eigen's LDLᵀ, which
@@ -596,6 +615,43 @@ void MultiplyKkt(const SparseMatrix& hessian, const SparseMatrix& jacobian,
   if (m == 0) return;
   out->head(n).noalias() += jacobian.transpose() * mask.cwiseProduct(v_lambda);
   out->tail(m) = mask.cwiseProduct(jacobian * v_x) - mu * v_lambda;
+}
+
+bool KktSolver::SolveWithLastFactorization(
+    const SparseMatrix& hessian, const SparseMatrix& jacobian,
+    const std::vector<bool>& active, double mu, const Vector& r_x,
+    const Vector& r_lambda, int max_iterations, Vector* dx, Vector* dlambda) {
+  const int n = static_cast<int>(hessian.cols());
+  const int m = static_cast<int>(jacobian.rows());
+  if (static_cast<int>(active.size()) != m || r_x.size() != n ||
+      r_lambda.size() != m || !(mu > 0.0 || m == 0)) {
+    return false;
+  }
+  Vector mask(m);
+  for (int i = 0; i < m; ++i) mask[i] = active[i] ? 1.0 : 0.0;
+  const double delta = last_factorization_regularization();
+  Vector rhs(n + m);
+  rhs << r_x, r_lambda;
+  auto multiply = [&](const Vector& v, Vector* out) {
+    MultiplyKkt(hessian, jacobian, mask, mu, delta, v, out);
+  };
+  auto precondition = [&](Vector* v) {
+    return ApplyLastFactorization(jacobian, v);
+  };
+  Vector solution;
+  const GmresResult gmres = SolveWithPreconditionedGmres(
+      multiply, precondition, -rhs, max_iterations, 1e-13, &solution);
+  if (gmres.num_iterations == 0 || !solution.allFinite()) return false;
+  Vector residual;
+  multiply(solution, &residual);
+  residual += rhs;
+  const double residual_norm = residual.lpNorm<Eigen::Infinity>();
+  const double scale = 1.0 + rhs.lpNorm<Eigen::Infinity>();
+  // The acceptance test of the condensed solver.
+  if (!(residual_norm <= 1e-10 * scale)) return false;
+  *dx = solution.head(n);
+  *dlambda = solution.tail(m);
+  return true;
 }
 
 std::unique_ptr<KktSolver> KktSolver::Create(const KktSolverOptions& options,

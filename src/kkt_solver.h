@@ -4,10 +4,10 @@
 //   [ J_A      −μI  ] [dλ] = − [ r_λ ]
 //
 // where J_A is J with its inactive rows zeroed (so an inactive row reads
-// −μ dλ_i = −r_λ,i). δ ≥ 0 is chosen by inertia correction: the smallest
-// value in the sequence 0, δ_min·growth^k (started near the previous
-// successful δ) for which the factorisation shows n positive and m negative
-// pivots. The solution is then refined against K(δ), the matrix factored:
+// −μ dλ_i = −r_λ,i). δ ≥ 0 is chosen by inertia correction: δ = 0 first,
+// then the sequence δ_min·growth^k (started near the previous successful
+// δ), the first value for which the factorisation shows n positive and m
+// negative pivots. The solution is then refined against K(δ), the matrix factored:
 // when δ = 0 was rejected, K(0) is singular or has the wrong inertia and
 // refining towards it would undo the correction (see kkt_solver.cc).
 
@@ -94,6 +94,37 @@ class KktSolver {
                      const Vector& r_x, const Vector& r_lambda, Vector* dx,
                      Vector* dlambda, KktSolveStats* stats,
                      std::string* error) = 0;
+
+  // Solves the system for the active set `active`, with H, J and μ as in
+  // the last successful Solve (H holding the same values), by GMRES
+  // preconditioned with that Solve's factorisation K₀(δ₀), at the same δ₀.
+  // The two matrices differ in the rows and columns of the constraints
+  // whose activity changed, a change of rank at most 2k for k such rows, so
+  // GMRES needs at most 2k + 1 iterations (in exact arithmetic), each a
+  // product with K and a solve with the factor, instead of a new
+  // factorisation. It checks
+  // no inertia. False when there is no factorisation yet or GMRES does not
+  // reach the refinement tolerance within max_iterations.
+  bool SolveWithLastFactorization(const SparseMatrix& hessian,
+                                  const SparseMatrix& jacobian,
+                                  const std::vector<bool>& active, double mu,
+                                  const Vector& r_x, const Vector& r_lambda,
+                                  int max_iterations, Vector* dx,
+                                  Vector* dlambda);
+
+  // z ← K₀(δ₀)⁻¹ z with the factorisation of the last successful Solve;
+  // false when there is none or the solve fails.
+  virtual bool ApplyLastFactorization(const SparseMatrix& jacobian,
+                                      Vector* z) = 0;
+  // δ₀ of that factorisation.
+  virtual double last_factorization_regularization() const {
+    return previous_regularization_;
+  }
+
+ protected:
+  // The δ of the last successful Solve: the next one starts its search
+  // from it.
+  double previous_regularization_ = 0.0;
 };
 
 // For the KktSolver implementations: the checks of Solve's arguments that do

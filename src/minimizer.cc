@@ -30,6 +30,12 @@ double Now() {
 // ComputeNewtonStep).
 constexpr double kMaxStepToIterateRatio = 1e3;
 constexpr double kMinStepRegularization = 1e-4;
+// RefineActiveSet stops at a model active set that differs from the
+// iterate's in more rows than this, and gives GMRES k + this many
+// iterations for k changed rows: enough for the 2k + 1 of exact arithmetic
+// up to k = 19 (on the HS set 2k + 10 gives the same results).
+constexpr int kMaxActiveSetChanges = 20;
+constexpr int kExtraGmresIterations = 20;
 // A step of at most this × max(1, ‖x‖∞) counts as not moving x.
 constexpr double kStalledStepRatio =
     16.0 * std::numeric_limits<double>::epsilon();
@@ -203,6 +209,33 @@ class PdalMinimizer {
   bool ComputeNewtonStep(KktSolver* kkt, Vector* dx, Vector* dlambda,
                          StepInfo* step);
 
+  // The right-hand sides of the Newton system for the active set `active`,
+  // with λ⁺ = plus and J dx = shift at which the active set was read (the
+  // current λ⁺ and 0 for the iterate's own active set).
+  void NewtonResiduals(const std::vector<bool>& active, const Vector& plus,
+                       const Vector& shift, Vector* r_x,
+                       Vector* r_lambda) const;
+
+  // Re-solves the step of ComputeNewtonStep (in dx, dλ, whose
+  // factorisation the solver still holds) with the active set read at its
+  // linearised end, up to max_num_active_set_iterations times. True when
+  // the step changed.
+  bool RefineActiveSet(KktSolver* kkt, Vector* dx, Vector* dlambda);
+
+  // One KKT solve, re-solved with more regularization while the step is
+  // much longer than the iterate. False, with `failure`, when the linear
+  // solver breaks down.
+  bool SolveWithStepLimit(KktSolver* kkt,
+                          const Evaluator::SparseMatrix& jacobian,
+                          const std::vector<bool>& active, const Vector& r_x,
+                          const Vector& r_lambda, Vector* dx, Vector* dlambda,
+                          KktSolveStats* stats, double* extra_regularization,
+                          std::string* failure);
+
+  // The merit's directional derivative at the iterate along (dx, dλ).
+  double MeritDirectionalDerivative(const Vector& dx,
+                                    const Vector& dlambda) const;
+
   // Armijo backtracking on the merit along (dx, dλ); on success x_trial_
   // and lambda_trial_ hold the accepted point.
   bool SearchAlongStep(const Vector& c, const Vector& dx, const Vector& dlambda,
@@ -273,6 +306,11 @@ class PdalMinimizer {
   // Merits at the last iterations of the current subproblem (μ, λ_e fixed),
   // for the nonmonotone line search.
   std::deque<double> recent_merits_;
+  // From the last ComputeNewtonStep, for RefineActiveSet: the Jacobian of
+  // the system solved (J, or J with dense blocks' rows scaled).
+  const Evaluator::SparseMatrix* newton_jacobian_ = nullptr;
+  // The evaluator's cost at the iterate (trial points overwrite it).
+  double iterate_cost_ = 0.0;
   InfeasibilityDetector infeasibility_;
 };
 
@@ -414,24 +452,10 @@ bool PdalMinimizer::UpdateOuterLoop(const Vector& c, double violation,
 
 bool PdalMinimizer::ComputeNewtonStep(KktSolver* kkt, Vector* dx,
                                       Vector* dlambda, StepInfo* step) {
-  // r_x = ∇F + Jᵀ(λ on active rows, λ⁺ on inactive ones). λ⁺ is exactly 0
-  // on the inactive rows of an indicator; a penalty's is not (L1: ±w).
-  Vector r_x = evaluator_->gradient();
-  Vector lambda_active = lambda_;
-  for (int i = 0; i < m_; ++i) {
-    if (!active_[i]) lambda_active[i] = lambda_plus_[i];
-  }
   // A block with a dense Π_N Jacobian P = S² enters with rows S J (see
   // docs/algorithm.md): the condensed system is then H + Jᵀ P J/μ, and r_x
   // takes λ⁺ − S(λ⁺ − λ) on its rows, which is λ for S = I, λ⁺ for S = 0.
-  const Evaluator::SparseMatrix* jacobian = &evaluator_->jacobian();
-  for (const ConstraintProjector::DenseBlock& block :
-       projector_.dense_blocks()) {
-    const auto plus = lambda_plus_.segment(block.row_offset, block.size);
-    const auto lambda = lambda_.segment(block.row_offset, block.size);
-    lambda_active.segment(block.row_offset, block.size) =
-        plus - block.square_root * (plus - lambda);
-  }
+  newton_jacobian_ = &evaluator_->jacobian();
   if (!projector_.dense_blocks().empty()) {
     scaled_jacobian_ = evaluator_->jacobian();
     if (!projector_.ScaleDenseRows(&scaled_jacobian_)) {
@@ -440,53 +464,23 @@ bool PdalMinimizer::ComputeNewtonStep(KktSolver* kkt, Vector* dx,
                 "share one column pattern.");
       return false;
     }
-    jacobian = &scaled_jacobian_;
-  }
-  if (m_ > 0) {
-    r_x.noalias() += evaluator_->jacobian().transpose() * lambda_active;
+    newton_jacobian_ = &scaled_jacobian_;
   }
   if (options_.rho > 0.0) {
-    r_x += ProximalGradient(x_);
     Evaluator::SparseMatrix* h = evaluator_->mutable_hessian();
     for (int index : evaluator_->hessian_diagonal()) {
       h->valuePtr()[index] += options_.rho;
     }
   }
-  const Vector r_lambda = mu_ * (lambda_plus_ - lambda_);
-  // The smallest δ that gives the right inertia can leave K(δ) nearly
-  // singular, and the step then dwarfs the iterate: the line search would
-  // cut it to a sliver and the iterates crawl. Such a step is re-solved
-  // with a larger δ (added to H here, on top of the solver's own), which
-  // bends it towards the steepest-descent direction, like a trust region.
-  const double step_limit =
-      kMaxStepToIterateRatio * std::max(1.0, InfNorm(x_));
-  double extra_regularization = 0.0;
+  Vector r_x, r_lambda;
+  NewtonResiduals(active_, lambda_plus_, Vector::Zero(m_), &r_x, &r_lambda);
   KktSolveStats stats;
-  for (;;) {
-    std::string error;
-    const double start = Now();
-    const bool solved =
-        kkt->Solve(evaluator_->hessian(), *jacobian, active_, mu_, r_x,
-                   r_lambda, dx, dlambda, &stats, &error);
-    linear_solver_time_ += Now() - start;
-    summary_->num_factorizations += stats.num_factorizations;
-    if (!solved) {
-      Terminate(TerminationType::FAILURE,
-                "Numerical breakdown in the linear solver: " + error);
-      return false;
-    }
-    const double delta = stats.regularization + extra_regularization;
-    if (InfNorm(*dx) <= step_limit ||
-        10.0 * delta > options_.max_regularization) {
-      break;
-    }
-    const double increase =
-        std::max(10.0 * delta, kMinStepRegularization) - extra_regularization;
-    Evaluator::SparseMatrix* h = evaluator_->mutable_hessian();
-    for (int index : evaluator_->hessian_diagonal()) {
-      h->valuePtr()[index] += increase;
-    }
-    extra_regularization += increase;
+  double extra_regularization = 0.0;
+  std::string failure;
+  if (!SolveWithStepLimit(kkt, *newton_jacobian_, active_, r_x, r_lambda, dx,
+                          dlambda, &stats, &extra_regularization, &failure)) {
+    Terminate(TerminationType::FAILURE, failure);
+    return false;
   }
   ++(stats.used_condensed_system ? summary_->num_condensed_linear_solves
                                  : summary_->num_full_kkt_linear_solves);
@@ -503,8 +497,150 @@ bool PdalMinimizer::ComputeNewtonStep(KktSolver* kkt, Vector* dx,
   return true;
 }
 
-bool PdalMinimizer::SearchAlongStep(const Vector& c, const Vector& dx,
-                                    const Vector& dlambda, StepInfo* step) {
+void PdalMinimizer::NewtonResiduals(const std::vector<bool>& active,
+                                    const Vector& plus, const Vector& shift,
+                                    Vector* r_x, Vector* r_lambda) const {
+  // r_x = ∇F + Jᵀ(λ on active rows, λ⁺ on inactive ones). λ⁺ is exactly 0
+  // on the inactive rows of an indicator; a penalty's is not (L1: ±w).
+  // r_λ = μ(λ⁺ − λ), less J dx on the active rows of a model read at
+  // s + J dx: there Π_N's affine piece at s is Π_N(s + J dx) − J dx.
+  Vector lambda_active = lambda_;
+  *r_lambda = mu_ * (plus - lambda_);
+  for (int i = 0; i < m_; ++i) {
+    if (active[i]) {
+      (*r_lambda)[i] -= shift[i];
+    } else {
+      lambda_active[i] = plus[i];
+    }
+  }
+  for (const ConstraintProjector::DenseBlock& block :
+       projector_.dense_blocks()) {
+    const auto block_plus = lambda_plus_.segment(block.row_offset, block.size);
+    const auto lambda = lambda_.segment(block.row_offset, block.size);
+    lambda_active.segment(block.row_offset, block.size) =
+        block_plus - block.square_root * (block_plus - lambda);
+  }
+  *r_x = evaluator_->gradient();
+  if (m_ > 0) {
+    r_x->noalias() += evaluator_->jacobian().transpose() * lambda_active;
+  }
+  if (options_.rho > 0.0) *r_x += ProximalGradient(x_);
+}
+
+bool PdalMinimizer::RefineActiveSet(KktSolver* kkt, Vector* dx,
+                                    Vector* dlambda) {
+  // The Newton system linearises Π_N at s = c + μλ_e, so a constraint that
+  // is inactive at s is ignored by the step even when the step crosses it
+  // (and one about to be left is still held), and the line search then
+  // cuts the step at the kink. Here the active set is re-read at the
+  // step's linearised end s + J dx and the step re-solved, until the set
+  // repeats: a primal-dual active-set iteration on the piecewise-quadratic
+  // model of the merit, which places the step much as SQP's QP would
+  // (docs/algorithm.md).
+  const int max_rounds = options_.max_num_active_set_iterations;
+  if (max_rounds <= 0 || m_ == 0 || !projector_.dense_blocks().empty()) {
+    return false;
+  }
+  const Vector first_dx = *dx;
+  const Vector first_dlambda = *dlambda;
+  std::vector<bool> model_active = active_;
+  bool refined = false;
+  for (int round = 1; round <= max_rounds; ++round) {
+    const Vector shift = evaluator_->jacobian() * *dx;
+    const Vector predicted = shifted_ + shift;
+    std::vector<bool> next_active;
+    projector_.ComputeProxActiveSet(predicted, mu_, &next_active);
+    if (next_active == model_active) break;
+    model_active.swap(next_active);
+    int changed = 0;
+    for (int i = 0; i < m_; ++i) changed += model_active[i] != active_[i];
+    if (changed > kMaxActiveSetChanges) break;
+    Vector normal;
+    projector_.ProxResidual(predicted, mu_, &normal);
+    Vector r_x, r_lambda;
+    NewtonResiduals(model_active, normal / mu_, shift, &r_x, &r_lambda);
+    // k changed rows are a change of rank ≤ 2k of the matrix the solver
+    // has factored, so GMRES preconditioned by that factor solves the round
+    // in at most 2k + 1 products (exact arithmetic), with no new
+    // factorisation (a refactorisation per round made the parking-garage
+    // benchmark slower than it saved).
+    Vector round_dx, round_dlambda;
+    if (!kkt->SolveWithLastFactorization(
+            evaluator_->hessian(), *newton_jacobian_, model_active, mu_, r_x,
+            r_lambda, changed + kExtraGmresIterations, &round_dx,
+            &round_dlambda)) {
+      break;
+    }
+    // GMRES checks no inertia: the model must at least curve upwards along
+    // the step, (H + δI + J_AᵀJ_A/μ) positive on dx.
+    const Vector j_dx = evaluator_->jacobian() * round_dx;
+    double curvature =
+        round_dx.dot(evaluator_->hessian().selfadjointView<Eigen::Lower>() *
+                     round_dx) +
+        kkt->last_factorization_regularization() * round_dx.squaredNorm();
+    for (int i = 0; i < m_; ++i) {
+      if (model_active[i]) curvature += j_dx[i] * j_dx[i] / mu_;
+    }
+    if (!(curvature > 0.0)) break;
+    *dx = round_dx;
+    *dlambda = round_dlambda;
+    refined = true;
+  }
+  // The line search needs a descent direction, which the step from the
+  // current active set is by the inertia correction; a model step on a
+  // nonconvex piece need not be.
+  if (refined && !(MeritDirectionalDerivative(*dx, *dlambda) < 0.0)) {
+    *dx = first_dx;
+    *dlambda = first_dlambda;
+    refined = false;
+  }
+  return refined;
+}
+
+bool PdalMinimizer::SolveWithStepLimit(KktSolver* kkt,
+                                       const Evaluator::SparseMatrix& jacobian,
+                                       const std::vector<bool>& active,
+                                       const Vector& r_x,
+                                       const Vector& r_lambda, Vector* dx,
+                                       Vector* dlambda, KktSolveStats* stats,
+                                       double* extra_regularization,
+                                       std::string* failure) {
+  // The smallest δ that gives the right inertia can leave K(δ) nearly
+  // singular, and the step then dwarfs the iterate: the line search would
+  // cut it to a sliver and the iterates crawl. Such a step is re-solved
+  // with a larger δ (added to H here, on top of the solver's own), which
+  // bends it towards the steepest-descent direction, like a trust region.
+  const double step_limit =
+      kMaxStepToIterateRatio * std::max(1.0, InfNorm(x_));
+  for (;;) {
+    std::string error;
+    const double start = Now();
+    const bool solved = kkt->Solve(evaluator_->hessian(), jacobian, active,
+                                   mu_, r_x, r_lambda, dx, dlambda, stats,
+                                   &error);
+    linear_solver_time_ += Now() - start;
+    summary_->num_factorizations += stats->num_factorizations;
+    if (!solved) {
+      *failure = "Numerical breakdown in the linear solver: " + error;
+      return false;
+    }
+    const double delta = stats->regularization + *extra_regularization;
+    if (InfNorm(*dx) <= step_limit ||
+        10.0 * delta > options_.max_regularization) {
+      return true;
+    }
+    const double increase =
+        std::max(10.0 * delta, kMinStepRegularization) - *extra_regularization;
+    Evaluator::SparseMatrix* h = evaluator_->mutable_hessian();
+    for (int index : evaluator_->hessian_diagonal()) {
+      h->valuePtr()[index] += increase;
+    }
+    *extra_regularization += increase;
+  }
+}
+
+double PdalMinimizer::MeritDirectionalDerivative(const Vector& dx,
+                                                 const Vector& dlambda) const {
   // ∇_x M = ∇F + Jᵀλ⁺ + J_Aᵀ(λ⁺ − λ) (+ prox), ∇_λ M = −μ(λ⁺ − λ).
   // In general the weights are λ⁺ + P(λ⁺ − λ), P = ∂Π_N/∂s.
   Vector weights = 2.0 * lambda_plus_ - lambda_;
@@ -523,9 +659,13 @@ bool PdalMinimizer::SearchAlongStep(const Vector& c, const Vector& dx,
     merit_gradient.noalias() += evaluator_->jacobian().transpose() * weights;
   }
   if (options_.rho > 0.0) merit_gradient += ProximalGradient(x_);
-  const double directional_derivative =
-      merit_gradient.dot(dx) - mu_ * (lambda_plus_ - lambda_).dot(dlambda);
-  const double merit0 = Merit(evaluator_->cost(), c, lambda_, x_);
+  return merit_gradient.dot(dx) - mu_ * (lambda_plus_ - lambda_).dot(dlambda);
+}
+
+bool PdalMinimizer::SearchAlongStep(const Vector& c, const Vector& dx,
+                                    const Vector& dlambda, StepInfo* step) {
+  const double directional_derivative = MeritDirectionalDerivative(dx, dlambda);
+  const double merit0 = Merit(iterate_cost_, c, lambda_, x_);
 
   x_trial_.resize(x_.size());
   Vector c_trial;
@@ -669,8 +809,9 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
   double previous_cost = 0.0;
   for (int iteration = 0;; ++iteration) {
     UpdateShiftedConstraints();
-    // A copy: line-search trials overwrite the evaluator's values.
+    // Copies: line-search trials overwrite the evaluator's values.
     const Vector c = evaluator_->constraints();
+    iterate_cost_ = evaluator_->cost();
     const double violation = projector_.Violation(c);
     // Two multiplier estimates certify optimality: λ⁺ = Π_N(c + μλ_e)/μ and
     // the dual iterate λ. λ⁺ is exact in the limit but carries the rounding
@@ -734,6 +875,7 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
 
     Vector dx, dlambda;
     if (!ComputeNewtonStep(kkt.get(), &dx, &dlambda, &step)) break;
+    RefineActiveSet(kkt.get(), &dx, &dlambda);
     if (!SearchAlongStep(c, dx, dlambda, &step)) break;
 
     Vector gradient_old;

@@ -146,6 +146,8 @@ bool Solver::Options::IsValid(std::string* error) const {
   check.GreaterThan("regularization_increase_factor",
                     regularization_increase_factor, 1.0);
   check.NonNegative("max_num_refinement_steps", max_num_refinement_steps);
+  check.NonNegative("max_num_active_set_iterations",
+                    max_num_active_set_iterations);
 
   // Augmented Lagrangian.
   check.Positive("mu_min", mu_min);

@@ -170,10 +170,12 @@ TEST(CondensedKktSolver, TinyMuFallsBackToTheFullSystem) {
   EXPECT_NEAR(residual, stats.residual_norm, 1e-3 * residual);
 
   // The next solve at this μ goes to the full system without trying the
-  // condensed one; a larger μ tries the condensed system again.
+  // condensed one (δ = 0 there, then the remembered δ/3: two LDLᵀ
+  // factorisations, no Cholesky); a larger μ tries the condensed system
+  // again.
   const Vector again = SolveOrDie(solver.get(), s, &stats);
   EXPECT_FALSE(stats.used_condensed_system);
-  EXPECT_EQ(stats.num_factorizations, 1);
+  EXPECT_LE(stats.num_factorizations, 2);
   System larger = RandomSystem(20, 12, 1e-2, 6);
   larger.j = s.j;
   larger.active = s.active;

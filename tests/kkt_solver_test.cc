@@ -318,7 +318,7 @@ TEST(KktSolverCrossTest, DenseAndSparseChooseTheSameRegularization) {
 
 // With every row inactive the needed δ is exactly −λ_min(H) = 2, so the
 // sequence of trials is predictable.
-TEST_P(KktSolverTest, RegularizationStartsNearThePreviousOneAndDecays) {
+TEST_P(KktSolverTest, RegularizationTriesZeroThenStartsNearThePreviousOne) {
   Vector eigenvalues(6);
   eigenvalues << -2.0, 1.0, 2.0, 3.0, 4.0, 5.0;
   KktProblem indefinite = MakeProblem(eigenvalues, 3, 0.1, 50);
@@ -332,35 +332,26 @@ TEST_P(KktSolverTest, RegularizationStartsNearThePreviousOneAndDecays) {
   EXPECT_EQ(step.stats.num_factorizations, 7);
   EXPECT_LE(RelativeResidual(indefinite, 100.0, step), 1e-14);
 
-  // Then δ_prev/3 while that is enough: 33.3, 11.1, 3.70 ...
+  // Then 0 (fails) and δ_prev/3 while that is enough: 33.3, 11.1, 3.70 ...
   for (int k = 1; k <= 3; ++k) {
     const double previous = step.stats.regularization;
     step = SolveOrDie(solver.get(), indefinite);
     EXPECT_EQ(step.stats.regularization, previous / 3);
-    EXPECT_EQ(step.stats.num_factorizations, 1);
+    EXPECT_EQ(step.stats.num_factorizations, 2);
   }
   EXPECT_NEAR(step.stats.regularization, 100.0 / 27, 1e-12);
-  // ... 1.23 < 2 fails, then ×10.
-  double previous = step.stats.regularization;
+  // ... 0 and 1.23 < 2 fail, then ×10.
+  const double previous = step.stats.regularization;
   step = SolveOrDie(solver.get(), indefinite);
   EXPECT_EQ(step.stats.regularization, previous / 3 * 10);
-  EXPECT_EQ(step.stats.num_factorizations, 2);
+  EXPECT_EQ(step.stats.num_factorizations, 3);
   EXPECT_LE(RelativeResidual(indefinite, step.stats.regularization, step),
             1e-14);
 
-  // Once H is positive definite, δ decays by 3 per solve and is dropped to
-  // exactly 0 when it would fall below min_regularization (1e-8): from
-  // 12.3 that takes 19 solves (12.3/3^19 ≈ 1.06e-8).
+  // Once H is positive definite the first trial, δ = 0, succeeds whatever
+  // the previous δ: the exact Newton step at once.
   KktProblem definite = MakeProblem(LinSpaced(6, 1.0, 2.0), 3, 0.1, 51);
   definite.active.assign(3, false);
-  int num_decaying_solves = 0;
-  while ((previous = step.stats.regularization) / 3 >= 1e-8) {
-    step = SolveOrDie(solver.get(), definite);
-    ++num_decaying_solves;
-    ASSERT_EQ(step.stats.regularization, previous / 3);
-    ASSERT_EQ(step.stats.num_factorizations, 1);
-  }
-  EXPECT_EQ(num_decaying_solves, 19);
   step = SolveOrDie(solver.get(), definite);
   EXPECT_EQ(step.stats.regularization, 0.0);
   EXPECT_EQ(step.stats.num_factorizations, 1);
@@ -778,6 +769,43 @@ TEST(KktSolverSparseTest, LargeBandedProblem) {
     EXPECT_LE(residual.lpNorm<Eigen::Infinity>(),
               1e-12 * (1 + rhs.lpNorm<Eigen::Infinity>()));
   }
+}
+
+// The system for another active set, solved with the last factorisation as
+// a preconditioner, matches a direct solve of that system at the same δ.
+TEST_P(KktSolverTest, SolveWithLastFactorizationMatchesADirectSolve) {
+  Vector eigenvalues(8);
+  eigenvalues << 0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0;
+  KktProblem p = MakeProblem(eigenvalues, 5, 0.05, 70);
+  p.active = {true, false, true, false, true};
+  auto solver = MakeSolver(GetParam(), p);
+  ASSERT_NE(solver, nullptr);
+  KktStep step;
+  // Nothing factored yet.
+  EXPECT_FALSE(solver->SolveWithLastFactorization(
+      p.hessian, p.jacobian, p.active, p.mu, p.r_x, p.r_lambda, 10, &step.dx,
+      &step.dlambda));
+  SolveOrDie(solver.get(), p);
+  const double delta = solver->last_factorization_regularization();
+
+  KktProblem other = p;
+  // Three rows changed: K changes in those rows and columns, a change of
+  // rank at most 2·3, so GMRES ends within 2·3 + 1 iterations.
+  other.active = {false, true, true, true, true};
+  other.r_x = 2.0 * p.r_x;
+  other.r_lambda = -p.r_lambda;
+  ASSERT_TRUE(solver->SolveWithLastFactorization(
+      other.hessian, other.jacobian, other.active, other.mu, other.r_x,
+      other.r_lambda, 2 * 3 + 1, &step.dx, &step.dlambda));
+  EXPECT_LE(RelativeError(step.Stacked(), ReferenceSolution(other, delta)),
+            1e-12);
+  EXPECT_LE(RelativeResidual(other, delta, step), 1e-12);
+
+  // Too few GMRES iterations for that change: refused, not guessed.
+  KktStep short_step;
+  EXPECT_FALSE(solver->SolveWithLastFactorization(
+      other.hessian, other.jacobian, other.active, other.mu, other.r_x,
+      other.r_lambda, 1, &short_step.dx, &short_step.dlambda));
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -1053,22 +1053,30 @@ struct PullRight {
   }
 };
 
-// A trial point where a function fails is rejected (shorter step), never
-// accepted: the objective pulls x0 to 2, so the first full Newton step lands
-// where the constraint x0 + x1 ≤ 0 cannot be evaluated; the bound x0 ≤ 0
-// stops it at x* = (0, −3). (The failure region starts at 0.5, not at the
+// The objective pulls x0 to 2, beyond the bound x0 ≤ 0 and into the region
+// x0 > 0.5 where the constraint x0 + x1 ≤ 0 cannot be evaluated; the
+// solution is x* = (0, −3). (The failure region starts at 0.5, not at the
 // bound: the augmented Lagrangian approaches a bound from outside, so a
 // function undefined just beyond the bound would stop any such method.)
+void AddPullPastABound(double* x, Problem* problem) {
+  problem->objective()->AddResidualBlock(
+      new ceres::AutoDiffCostFunction<PullRight, 2, 2>(new PullRight), nullptr,
+      x);
+  problem->AddInequalityConstraintBlock(new SumFailsBeyondHalf, x);
+  problem->objective()->SetParameterUpperBound(x, 0, 0.0);
+}
+
+// A trial point where a function fails is rejected (shorter step), never
+// accepted: without the active-set rounds (which would place the first step
+// at the bound and never try the failing region) the first full Newton step
+// lands where the constraint fails.
 TEST(SolverTest, TrialPointsWhereAFunctionFailsAreNeverAccepted) {
   double x[2] = {-1.0, 0.0};
   Problem problem;
-  problem.objective()->AddResidualBlock(
-      new ceres::AutoDiffCostFunction<PullRight, 2, 2>(new PullRight), nullptr,
-      x);
-  problem.AddInequalityConstraintBlock(new SumFailsBeyondHalf, x);
-  problem.objective()->SetParameterUpperBound(x, 0, 0.0);
+  AddPullPastABound(x, &problem);
   Recorder recorder;
   Solver::Options options = TightOptions();
+  options.max_num_active_set_iterations = 0;
   options.callbacks = {&recorder};
   Solver::Summary summary;
   Solve(options, &problem, &summary);
@@ -1085,6 +1093,27 @@ TEST(SolverTest, TrialPointsWhereAFunctionFailsAreNeverAccepted) {
   for (const IterationSummary& row : recorder.rows) {
     EXPECT_TRUE(std::isfinite(row.cost)) << row.iteration;
   }
+}
+
+// The same problem with the default active-set rounds: the first step is
+// re-solved with the bound x0 ≤ 0 active (the unrefined step crosses it),
+// lands on the bound at full length and never meets the failing region.
+TEST(SolverTest, ActiveSetRoundsPlaceTheFirstStepAtTheBound) {
+  double x[2] = {-1.0, 0.0};
+  Problem problem;
+  AddPullPastABound(x, &problem);
+  Recorder recorder;
+  Solver::Options options = TightOptions();
+  options.callbacks = {&recorder};
+  Solver::Summary summary;
+  Solve(options, &problem, &summary);
+  ASSERT_EQ(summary.termination_type, TerminationType::CONVERGENCE)
+      << summary.FullReport();
+  EXPECT_NEAR(x[0], 0.0, 1e-8);
+  EXPECT_NEAR(x[1], -3.0, 1e-8);
+  ASSERT_GE(recorder.rows.size(), 2u);
+  EXPECT_EQ(recorder.rows[1].step_size, 1.0);
+  EXPECT_EQ(recorder.rows[1].line_search_evaluations, 1);
 }
 
 // --- Termination outcomes ----------------------------------------------------

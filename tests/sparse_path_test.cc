@@ -136,7 +136,10 @@ Outcome SolvePoseGraph(LinearSolverType linear_solver, int num_threads) {
   return outcome;
 }
 
-Outcome SolveSwingUp(LinearSolverType linear_solver, int num_threads) {
+// active_set_iterations: Solver::Options::max_num_active_set_iterations
+// (-1 for the default).
+Outcome SolveSwingUp(LinearSolverType linear_solver, int num_threads,
+                     int active_set_iterations = -1) {
   SwingUpOptions swing_up_options;
   swing_up_options.num_intervals = 20;
   SwingUpProblem swing_up(swing_up_options);
@@ -151,6 +154,10 @@ Outcome SolveSwingUp(LinearSolverType linear_solver, int num_threads) {
   options.hessian_approximation = HessianApproximation::EXACT;
   options.linear_solver_type = linear_solver;
   options.num_threads = num_threads;
+  options.max_num_iterations = 1000;
+  if (active_set_iterations >= 0) {
+    options.max_num_active_set_iterations = active_set_iterations;
+  }
   Outcome outcome;
   Solve(options, &problem, &outcome.summary);
   for (int k = 0; k <= swing_up.num_intervals(); ++k) {
@@ -221,10 +228,41 @@ TEST(SparsePath, PoseGraphSparseMatchesDense) {
   EXPECT_EQ(dense.num_on_floor, sparse.num_on_floor);
 }
 
+// The swing-up's long first subproblem amplifies rounding, and the
+// active-set rounds add discrete decisions (which rows a step crosses,
+// whether GMRES converged in its budget) that rounding can flip: with them
+// the dense and sparse runs take different numbers of iterations to the
+// same point. The iterates are therefore compared without the rounds, and
+// the end points with them.
+constexpr int kNoActiveSetRounds = 0;
+
 TEST(SparsePath, SwingUpSparseMatchesDense) {
-  const Outcome dense = SolveSwingUp(LinearSolverType::DENSE_LDLT, 1);
-  const Outcome sparse = SolveSwingUp(LinearSolverType::SPARSE_LDLT, 1);
+  const Outcome dense =
+      SolveSwingUp(LinearSolverType::DENSE_LDLT, 1, kNoActiveSetRounds);
+  const Outcome sparse =
+      SolveSwingUp(LinearSolverType::SPARSE_LDLT, 1, kNoActiveSetRounds);
   ExpectSameIterates(dense, sparse);
+}
+
+TEST(SparsePath, SwingUpWithActiveSetRoundsEndsAtTheSamePoint) {
+  const Outcome dense = SolveSwingUp(LinearSolverType::DENSE_LDLT, 1);
+  for (LinearSolverType type :
+       {LinearSolverType::SPARSE_LDLT, LinearSolverType::SPARSE_CHOLESKY}) {
+    const Outcome sparse = SolveSwingUp(type, 1);
+    ASSERT_EQ(dense.summary.termination_type, TerminationType::CONVERGENCE);
+    ASSERT_EQ(sparse.summary.termination_type, TerminationType::CONVERGENCE)
+        << sparse.summary.message;
+    EXPECT_LE(RelativeDifference(dense.summary.final_cost,
+                                 sparse.summary.final_cost),
+              1e-8);
+    double scale = 1.0;
+    for (double v : dense.values) scale = std::max(scale, std::abs(v));
+    ASSERT_EQ(dense.values.size(), sparse.values.size());
+    for (size_t i = 0; i < dense.values.size(); ++i) {
+      EXPECT_NEAR(dense.values[i], sparse.values[i], 1e-6 * scale)
+          << "value " << i;
+    }
+  }
 }
 
 // The condensed CHOLMOD solver (AUTO's choice at scale) follows the same
@@ -242,8 +280,10 @@ TEST(SparsePath, PoseGraphCholeskyMatchesDense) {
 }
 
 TEST(SparsePath, SwingUpCholeskyMatchesDense) {
-  const Outcome dense = SolveSwingUp(LinearSolverType::DENSE_LDLT, 1);
-  const Outcome cholesky = SolveSwingUp(LinearSolverType::SPARSE_CHOLESKY, 1);
+  const Outcome dense =
+      SolveSwingUp(LinearSolverType::DENSE_LDLT, 1, kNoActiveSetRounds);
+  const Outcome cholesky =
+      SolveSwingUp(LinearSolverType::SPARSE_CHOLESKY, 1, kNoActiveSetRounds);
   ExpectSameIterates(dense, cholesky);
   EXPECT_EQ(cholesky.summary.num_condensed_linear_solves +
                 cholesky.summary.num_full_kkt_linear_solves,

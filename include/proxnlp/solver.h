@@ -78,6 +78,19 @@ struct Solver {
     /// Iterative-refinement steps on each Newton system (against the matrix
     /// actually factored, K(δ); see docs/algorithm.md).
     int max_num_refinement_steps = 5;
+    /// The Newton step linearises the constraints' projections at the
+    /// current point, so a constraint the step crosses (a bound it would
+    /// pass, an inequality it would violate, or one it would leave) is seen
+    /// only by the line search, which then cuts the step at the kink. With
+    /// k > 0 the step is re-solved, up to k times, with the active set read
+    /// at the step's linearised end, until that set repeats: a primal-dual
+    /// active-set iteration on the piecewise-quadratic model of the merit,
+    /// which places the step much as an SQP step would. Each round is
+    /// solved by GMRES preconditioned with the step's own factorisation (no
+    /// new factorisation), and the rounds stop once more than 20 rows
+    /// differ from the current active set. 0 solves once. Not applied to
+    /// blocks with a non-diagonal projection Jacobian (cones).
+    int max_num_active_set_iterations = 5;
 
     // --- Augmented Lagrangian (BCL outer loop) ------------------------------
 

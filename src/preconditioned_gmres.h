@@ -1,0 +1,34 @@
+// GMRES with right preconditioning, without restarts, for systems A x = b
+// whose matrix differs from an already factored one by a low-rank change:
+// with the factored matrix as preconditioner, A P is the identity plus a
+// matrix of rank k, and GMRES ends in at most k + 1 iterations in exact
+// arithmetic, each one product with A and one solve with the factor.
+#ifndef PROXNLP_SRC_PRECONDITIONED_GMRES_H_
+#define PROXNLP_SRC_PRECONDITIONED_GMRES_H_
+
+#include <functional>
+
+#include "Eigen/Core"
+
+namespace proxnlp::internal {
+
+struct GmresResult {
+  bool converged = false;
+  int num_iterations = 0;
+  // ‖b − A x‖₂ as estimated by the Arnoldi recurrence.
+  double residual_norm = 0.0;
+};
+
+// multiply(v, out): out = A v. precondition(v): v ← P v, false on failure.
+// Stops when the estimated residual is at most `tolerance` · ‖b‖₂ or after
+// max_iterations; x is then the best iterate found (0 when b = 0).
+GmresResult SolveWithPreconditionedGmres(
+    const std::function<void(const Eigen::VectorXd&, Eigen::VectorXd*)>&
+        multiply,
+    const std::function<bool(Eigen::VectorXd*)>& precondition,
+    const Eigen::VectorXd& b, int max_iterations, double tolerance,
+    Eigen::VectorXd* x);
+
+}  // namespace proxnlp::internal
+
+#endif  // PROXNLP_SRC_PRECONDITIONED_GMRES_H_
