@@ -67,8 +67,8 @@ struct Solver {
     int num_threads = 1;
     /// Smallest nonzero regularisation δ, added to the Hessian when the KKT
     /// matrix shows it is not positive definite on the constraints' null
-    /// space. Each iteration first tries a third of the previous δ (0 when
-    /// that is below this value), so δ returns to 0 once curvature allows.
+    /// space. Each iteration first tries δ = 0, then a third of the
+    /// previous δ (this value when that is smaller), then larger ones.
     double min_regularization = 1e-8;
     /// Largest δ; beyond it the step is a numerical breakdown (FAILURE).
     double max_regularization = 1e10;
