@@ -645,7 +645,6 @@ class CondensedKktSolver final : public KktSolver {
   }
 
  private:
-
   std::string NoInertiaMessage() const {
     return "KktSolver: no regularization up to max_regularization = " +
            std::to_string(options_.max_regularization) +

@@ -7,7 +7,8 @@
 // −μ dλ_i = −r_λ,i). δ ≥ 0 is chosen by inertia correction: δ = 0 first,
 // then the sequence δ_min·growth^k (started near the previous successful
 // δ), the first value for which the factorisation shows n positive and m
-// negative pivots. The solution is then refined against K(δ), the matrix factored:
+// negative pivots. The solution is then refined against K(δ), the matrix
+// factored:
 // when δ = 0 was rejected, K(0) is singular or has the wrong inertia and
 // refining towards it would undo the correction (see kkt_solver.cc).
 
@@ -102,9 +103,9 @@ class KktSolver {
   // whose activity changed, a change of rank at most 2k for k such rows, so
   // GMRES needs at most 2k + 1 iterations (in exact arithmetic), each a
   // product with K and a solve with the factor, instead of a new
-  // factorisation. It checks
-  // no inertia. False when there is no factorisation yet or GMRES does not
-  // reach the refinement tolerance within max_iterations.
+  // factorisation. It checks no inertia. False when there is no
+  // factorisation yet or GMRES does not reach the refinement tolerance
+  // within max_iterations.
   bool SolveWithLastFactorization(const SparseMatrix& hessian,
                                   const SparseMatrix& jacobian,
                                   const std::vector<bool>& active, double mu,

@@ -597,27 +597,22 @@ bool PdalMinimizer::RefineActiveSet(KktSolver* kkt, Vector* dx,
   return refined;
 }
 
-bool PdalMinimizer::SolveWithStepLimit(KktSolver* kkt,
-                                       const Evaluator::SparseMatrix& jacobian,
-                                       const std::vector<bool>& active,
-                                       const Vector& r_x,
-                                       const Vector& r_lambda, Vector* dx,
-                                       Vector* dlambda, KktSolveStats* stats,
-                                       double* extra_regularization,
-                                       std::string* failure) {
+bool PdalMinimizer::SolveWithStepLimit(
+    KktSolver* kkt, const Evaluator::SparseMatrix& jacobian,
+    const std::vector<bool>& active, const Vector& r_x, const Vector& r_lambda,
+    Vector* dx, Vector* dlambda, KktSolveStats* stats,
+    double* extra_regularization, std::string* failure) {
   // The smallest δ that gives the right inertia can leave K(δ) nearly
   // singular, and the step then dwarfs the iterate: the line search would
   // cut it to a sliver and the iterates crawl. Such a step is re-solved
   // with a larger δ (added to H here, on top of the solver's own), which
   // bends it towards the steepest-descent direction, like a trust region.
-  const double step_limit =
-      kMaxStepToIterateRatio * std::max(1.0, InfNorm(x_));
+  const double step_limit = kMaxStepToIterateRatio * std::max(1.0, InfNorm(x_));
   for (;;) {
     std::string error;
     const double start = Now();
-    const bool solved = kkt->Solve(evaluator_->hessian(), jacobian, active,
-                                   mu_, r_x, r_lambda, dx, dlambda, stats,
-                                   &error);
+    const bool solved = kkt->Solve(evaluator_->hessian(), jacobian, active, mu_,
+                                   r_x, r_lambda, dx, dlambda, stats, &error);
     linear_solver_time_ += Now() - start;
     summary_->num_factorizations += stats->num_factorizations;
     if (!solved) {

@@ -68,9 +68,9 @@ GmresResult SolveWithPreconditionedGmres(
   }
   result.num_iterations = k;
   if (k == 0) return result;
-  const Vector y = hessenberg.topLeftCorner(k, k)
-                       .triangularView<Eigen::Upper>()
-                       .solve(g.head(k));
+  const Vector y =
+      hessenberg.topLeftCorner(k, k).triangularView<Eigen::Upper>().solve(
+          g.head(k));
   Vector combination = basis.leftCols(k) * y;
   if (!precondition(&combination) || !combination.allFinite()) return result;
   *x = combination;

@@ -21,8 +21,7 @@ MatrixXd RandomMatrix(int rows, int cols, unsigned seed) {
 // k + 1 iterations with the solution of A x = b.
 TEST(PreconditionedGmres, RankKChangeOfThePreconditionerTakesKPlusOneSteps) {
   const int n = 30;
-  const MatrixXd a0 =
-      RandomMatrix(n, n, 1) + 10.0 * MatrixXd::Identity(n, n);
+  const MatrixXd a0 = RandomMatrix(n, n, 1) + 10.0 * MatrixXd::Identity(n, n);
   const Eigen::PartialPivLU<MatrixXd> lu(a0);
   for (int k : {1, 3, 6}) {
     SCOPED_TRACE(k);

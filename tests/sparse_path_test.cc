@@ -252,9 +252,9 @@ TEST(SparsePath, SwingUpWithActiveSetRoundsEndsAtTheSamePoint) {
     ASSERT_EQ(dense.summary.termination_type, TerminationType::CONVERGENCE);
     ASSERT_EQ(sparse.summary.termination_type, TerminationType::CONVERGENCE)
         << sparse.summary.message;
-    EXPECT_LE(RelativeDifference(dense.summary.final_cost,
-                                 sparse.summary.final_cost),
-              1e-8);
+    EXPECT_LE(
+        RelativeDifference(dense.summary.final_cost, sparse.summary.final_cost),
+        1e-8);
     double scale = 1.0;
     for (double v : dense.values) scale = std::max(scale, std::abs(v));
     ASSERT_EQ(dense.values.size(), sparse.values.size());
