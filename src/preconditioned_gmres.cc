@@ -1,5 +1,6 @@
 #include "preconditioned_gmres.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -20,29 +21,31 @@ GmresResult SolveWithPreconditionedGmres(
     return result;
   }
   const int k_max = std::max(1, max_iterations);
-  // Arnoldi basis V (orthonormal columns), Hessenberg H reduced to upper
-  // triangular R by Givens rotations as it grows; g is the rotated
+  // Arnoldi basis V (orthonormal vectors, allocated as the iteration
+  // needs them: one per iteration, each of b's size), Hessenberg H reduced
+  // to upper triangular R by Givens rotations as it grows; g is the rotated
   // right-hand side β e₁, whose last entry is the residual norm.
-  Eigen::MatrixXd basis(size, k_max + 1);
+  std::vector<Vector> basis;
+  basis.reserve(k_max + 1);
   Eigen::MatrixXd hessenberg = Eigen::MatrixXd::Zero(k_max + 1, k_max);
   Vector cosines(k_max), sines(k_max);
   Vector g = Vector::Zero(k_max + 1);
   g[0] = b_norm;
-  basis.col(0) = b / b_norm;
+  basis.push_back(b / b_norm);
   Vector w, z;
   int k = 0;
   double residual = b_norm;
   while (k < k_max) {
-    z = basis.col(k);
+    z = basis[k];
     if (!precondition(&z) || !z.allFinite()) break;
     multiply(z, &w);
     // Modified Gram–Schmidt, twice: the basis must stay orthogonal to
     // rounding for the residual estimate to be trusted.
     for (int pass = 0; pass < 2; ++pass) {
       for (int i = 0; i <= k; ++i) {
-        const double h = basis.col(i).dot(w);
+        const double h = basis[i].dot(w);
         hessenberg(i, k) += h;
-        w -= h * basis.col(i);
+        w -= h * basis[i];
       }
     }
     const double w_norm = w.norm();
@@ -64,14 +67,15 @@ GmresResult SolveWithPreconditionedGmres(
     ++k;
     residual = std::abs(g[k]);
     if (residual <= tolerance * b_norm || w_norm == 0.0) break;
-    basis.col(k) = w / w_norm;
+    basis.push_back(w / w_norm);
   }
   result.num_iterations = k;
   if (k == 0) return result;
   const Vector y =
       hessenberg.topLeftCorner(k, k).triangularView<Eigen::Upper>().solve(
           g.head(k));
-  Vector combination = basis.leftCols(k) * y;
+  Vector combination = Vector::Zero(size);
+  for (int i = 0; i < k; ++i) combination += y[i] * basis[i];
   if (!precondition(&combination) || !combination.allFinite()) return result;
   *x = combination;
   result.residual_norm = residual;

@@ -88,8 +88,9 @@ struct Solver {
     /// which places the step much as an SQP step would. Each round is
     /// solved by GMRES preconditioned with the step's own factorisation (no
     /// new factorisation), and the rounds stop once more than 20 rows
-    /// differ from the current active set. 0 solves once. Not applied to
-    /// blocks with a non-diagonal projection Jacobian (cones).
+    /// differ from the current active set. GMRES keeps one vector of the
+    /// KKT system's size per iteration, at most 41. 0 solves once. Not
+    /// applied to blocks with a non-diagonal projection Jacobian (cones).
     int max_num_active_set_iterations = 5;
 
     // --- Augmented Lagrangian (BCL outer loop) ------------------------------
