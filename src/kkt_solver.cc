@@ -193,6 +193,7 @@ class KktSolverBase : public KktSolver {
   int n() const { return n_; }
   int m() const { return m_; }
   const Vector& hessian_diagonal() const { return hessian_diagonal_; }
+  double mu() const { return mu_; }
 
  private:
   bool ValidateSolveInput(const SparseMatrix& hessian,
@@ -411,16 +412,55 @@ class DenseKktSolver final : public KktSolverBase {
   bool Factorize(double delta, Vector* pivots) override {
     matrix_.diagonal().head(n()) = hessian_diagonal().array() + delta;
     ldlt_.compute(matrix_);
-    if (ldlt_.info() != Eigen::Success) return false;
-    // LDLT factors P K Pᵀ = L D Lᵀ.
-    *pivots = ldlt_.transpositionsP().transpose() * ldlt_.vectorD();
+    condensed_ = false;
+    if (ldlt_.info() == Eigen::Success) {
+      // LDLT factors P K Pᵀ = L D Lᵀ.
+      *pivots = ldlt_.transpositionsP().transpose() * ldlt_.vectorD();
+      return true;
+    }
+    // Eigen's LDLᵀ pivots on the largest diagonal entry, 1×1 only, so it
+    // can eliminate H's null direction before the constraint rows that
+    // make K regular, and break down on a zero pivot although K has the
+    // right inertia (TP 28: H singular, positive definite on J's null
+    // space). K has the right inertia exactly when the condensed matrix
+    // S = H + δI + J_AᵀJ_A/μ is positive definite (the −μI block is
+    // regular), which Cholesky decides; its pivots then stand for K's.
+    if (m() == 0 || !(mu() > 0.0)) return false;
+    const auto j_a = matrix_.bottomLeftCorner(m(), n());
+    Eigen::MatrixXd condensed =
+        matrix_.topLeftCorner(n(), n()).selfadjointView<Eigen::Lower>();
+    condensed.noalias() += j_a.transpose() * j_a / mu();
+    llt_.compute(condensed);
+    if (llt_.info() != Eigen::Success) return false;
+    pivots->resize(n() + m());
+    pivots->head(n()) =
+        Eigen::MatrixXd(llt_.matrixL()).diagonal().array().square();
+    pivots->tail(m()).setConstant(-mu());
+    condensed_ = true;
     return true;
   }
 
-  void SolveInPlace(Vector* b) const override { *b = ldlt_.solve(*b); }
+  void SolveInPlace(Vector* b) const override {
+    if (!condensed_) {
+      *b = ldlt_.solve(*b);
+      return;
+    }
+    // K z = b through S: S z_x = b_x + J_Aᵀ b_λ/μ, z_λ = (J_A z_x − b_λ)/μ.
+    const auto j_a = matrix_.bottomLeftCorner(m(), n());
+    const Vector b_lambda = b->tail(m());
+    Vector z_x = b->head(n());
+    z_x.noalias() += j_a.transpose() * b_lambda / mu();
+    z_x = llt_.solve(z_x);
+    b->tail(m()) = (j_a * z_x - b_lambda) / mu();
+    b->head(n()) = z_x;
+  }
 
   Eigen::MatrixXd matrix_;
   Eigen::LDLT<Eigen::MatrixXd, Eigen::Lower> ldlt_;
+  // Fallback when the LDLᵀ breaks down: the Cholesky factor of S, used
+  // when condensed_.
+  Eigen::LLT<Eigen::MatrixXd, Eigen::Lower> llt_;
+  bool condensed_ = false;
 };
 
 // Assembles the lower triangle of K directly from the patterns of H and J

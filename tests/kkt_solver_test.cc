@@ -771,6 +771,38 @@ TEST(KktSolverSparseTest, LargeBandedProblem) {
   }
 }
 
+// TP 28's structure: H positive semidefinite with a null direction that the
+// constraint fixes, so K(0) is regular with the right inertia although
+// Eigen's 1×1-pivoted LDLᵀ of K(0) meets a zero pivot. The dense solver
+// then decides by the Cholesky factor of H + J_AᵀJ_A/μ, and takes the
+// exact step at δ = 0.
+TEST(DenseKktSolver, TakesDeltaZeroWhenTheLdltBreaksDownOnARegularK) {
+  MatrixXd h(3, 3);
+  h << 2.0, 2.0, 0.0,  //
+      2.0, 4.0, 2.0,   //
+      0.0, 2.0, 2.0;   // null direction (1, −1, 1)
+  MatrixXd j(1, 3);
+  j << 1.0, 2.0, 3.0;  // J (1, −1, 1)ᵀ = 2 ≠ 0
+  KktProblem p;
+  p.hessian = LowerTriangle(h);
+  p.jacobian = AllEntries(j);
+  p.active = {true};
+  p.mu = 1e-2;
+  p.r_x = Vector3d(1.0, -2.0, 0.5);
+  p.r_lambda = Vector::Constant(1, 0.3);
+  auto solver = MakeSolver(LinearSolverType::DENSE_LDLT, p);
+  ASSERT_NE(solver, nullptr);
+  const KktStep step = SolveOrDie(solver.get(), p);
+  EXPECT_EQ(step.stats.regularization, 0.0);
+  EXPECT_EQ(step.stats.num_factorizations, 1);
+  EXPECT_LE(RelativeError(step.Stacked(), ReferenceSolution(p, 0.0)), 1e-12);
+  EXPECT_LE(RelativeResidual(p, 0.0, step), 1e-14);
+  // With the constraint inactive, K(0) is singular: δ is needed.
+  p.active = {false};
+  const KktStep inactive = SolveOrDie(solver.get(), p);
+  EXPECT_GT(inactive.stats.regularization, 0.0);
+}
+
 // The system for another active set, solved with the last factorisation as
 // a preconditioner, matches a direct solve of that system at the same δ.
 TEST_P(KktSolverTest, SolveWithLastFactorizationMatchesADirectSolve) {
