@@ -502,15 +502,9 @@ class CondensedKktSolver final : public KktSolver {
   // LDLᵀ can tell, so that case returns kInaccurate.
   Outcome FindRegularization(KktSolveStats* stats, double* delta) {
     const bool any_active = mask_.size() > 0 && mask_.maxCoeff() > 0.0;
-    const double previous = previous_regularization_;
-    const double growth = previous > 0.0
-                              ? options_.regularization_increase_factor
-                              : options_.first_regularization_increase_factor;
-    // δ = 0 first, then δ_prev/3 (when that is at least δ_min).
-    double resume = previous / 3.0;
-    if (resume < options_.min_regularization) resume = 0.0;
-    double trial = 0.0;
-    while (trial <= options_.max_regularization) {
+    for (RegularizationTrials trials(options_, previous_regularization_);
+         !trials.exhausted(); trials.Next()) {
+      const double trial = trials.value();
       ++stats->num_factorizations;
       const Cholmod::Factorization factorization =
           cholmod_.Factorize(trial, options_.pivot_relative_tolerance);
@@ -521,11 +515,6 @@ class CondensedKktSolver final : public KktSolver {
       if (factorization == Cholmod::Factorization::kNearlySingular &&
           any_active) {
         return Outcome::kInaccurate;
-      }
-      if (trial == 0.0 && resume > 0.0) {
-        trial = resume;
-      } else {
-        trial = trial == 0.0 ? options_.min_regularization : trial * growth;
       }
     }
     return Outcome::kNoInertia;

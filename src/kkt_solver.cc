@@ -245,51 +245,31 @@ class KktSolverBase : public KktSolver {
     }
   }
 
-  // Inertia correction, as IPOPT's: the first trial is always δ = 0, so
-  // that the exact Newton step is taken whenever the curvature allows (a
-  // remembered δ that only decays by 3 per iteration made the steps crawl
-  // for several iterations after one nonconvex point: HS 5, 15, 92). After
-  // a failure at δ = 0 the next trial is δ_prev/3 when that is at least
-  // δ_min (the needed δ usually changes slowly between Newton iterations),
-  // δ_min otherwise; after a failure at δ > 0, δ grows by
-  // regularization_increase_factor, or by the larger
-  // first_regularization_increase_factor when there is no previous δ,
-  // since then nothing is known about its size.
+  // Inertia correction: the δ of RegularizationTrials (kkt_solver.h), the
+  // first whose factorisation has the right inertia.
   bool FindRegularization(KktSolveStats* stats, double* delta,
                           std::string* error) {
-    const double previous = previous_regularization_;
-    const double growth = previous > 0.0
-                              ? options_.regularization_increase_factor
-                              : options_.first_regularization_increase_factor;
-    // δ = 0 first, then δ_prev/3 (when that is at least δ_min).
-    double resume = previous / 3.0;
-    if (resume < options_.min_regularization) resume = 0.0;
-    double trial = 0.0;
-
     Vector pivots;
     std::string last_outcome;
-    while (trial <= options_.max_regularization) {
+    for (RegularizationTrials trials(options_, previous_regularization_);
+         !trials.exhausted(); trials.Next()) {
+      const double trial = trials.value();
       ++stats->num_factorizations;
       if (!Factorize(trial, &pivots)) {
         last_outcome = "the factorisation broke down (zero pivot)";
-      } else {
-        int num_positive = 0;
-        int num_negative = 0;
-        int num_zero = 0;
-        CountInertia(trial, pivots, &num_positive, &num_negative, &num_zero);
-        if (num_positive == n_ && num_negative == m_) {
-          *delta = trial;
-          return true;
-        }
-        last_outcome = "inertia (+, -, 0) = " +
-                       InertiaString(num_positive, num_negative, num_zero) +
-                       ", need " + InertiaString(n_, m_, 0);
+        continue;
       }
-      if (trial == 0.0 && resume > 0.0) {
-        trial = resume;
-      } else {
-        trial = trial == 0.0 ? options_.min_regularization : trial * growth;
+      int num_positive = 0;
+      int num_negative = 0;
+      int num_zero = 0;
+      CountInertia(trial, pivots, &num_positive, &num_negative, &num_zero);
+      if (num_positive == n_ && num_negative == m_) {
+        *delta = trial;
+        return true;
       }
+      last_outcome = "inertia (+, -, 0) = " +
+                     InertiaString(num_positive, num_negative, num_zero) +
+                     ", need " + InertiaString(n_, m_, 0);
     }
     *error = "KktSolver: no regularization up to max_regularization = " +
              std::to_string(options_.max_regularization) +
@@ -663,6 +643,8 @@ bool KktSolver::SolveWithLastFactorization(
     const Vector& r_lambda, int max_iterations, Vector* dx, Vector* dlambda) {
   const int n = static_cast<int>(hessian.cols());
   const int m = static_cast<int>(jacobian.rows());
+  // Sizes only: H and J are those the last Solve validated in full
+  // (ValidateKktSolveArguments), and this runs once per active-set round.
   if (static_cast<int>(active.size()) != m || r_x.size() != n ||
       r_lambda.size() != m || !(mu > 0.0 || m == 0)) {
     return false;

@@ -58,6 +58,46 @@ struct KktSolverOptions {
   int num_threads = 1;
 };
 
+// The values of δ the inertia correction tries, in order, as IPOPT's:
+// δ = 0 first, so that the exact Newton step is taken whenever the
+// curvature allows (a remembered δ that only decays by 3 per iteration made
+// the steps crawl for several iterations after one nonconvex point: HS 5,
+// 15, 92). After a failure at δ = 0 the next value is δ_prev/3 when that is
+// at least min_regularization (the needed δ usually changes slowly between
+// Newton iterations), min_regularization otherwise; after a failure at
+// δ > 0, δ grows by regularization_increase_factor, or by the larger
+// first_regularization_increase_factor when there is no previous δ, since
+// then nothing is known about its size. The same sequence serves every
+// solver.
+class RegularizationTrials {
+ public:
+  RegularizationTrials(const KktSolverOptions& options, double previous)
+      : min_(options.min_regularization),
+        max_(options.max_regularization),
+        growth_(previous > 0.0 ? options.regularization_increase_factor
+                               : options.first_regularization_increase_factor),
+        resume_(previous / 3.0 >= min_ ? previous / 3.0 : 0.0) {}
+
+  double value() const { return trial_; }
+  // Past max_regularization: nothing is left to try.
+  bool exhausted() const { return trial_ > max_; }
+  void Next() {
+    if (trial_ == 0.0 && resume_ > 0.0) {
+      trial_ = resume_;
+    } else {
+      trial_ = trial_ == 0.0 ? min_ : trial_ * growth_;
+    }
+  }
+
+ private:
+  const double min_;
+  const double max_;
+  const double growth_;
+  // δ_prev/3, or 0 when that is below min_.
+  const double resume_;
+  double trial_ = 0.0;
+};
+
 struct KktSolveStats {
   // δ used for the returned step.
   double regularization = 0.0;

@@ -218,9 +218,9 @@ class PdalMinimizer {
 
   // Re-solves the step of ComputeNewtonStep (in dx, dλ, whose
   // factorisation the solver still holds) with the active set read at its
-  // linearised end, up to max_num_active_set_iterations times. True when
-  // the step changed.
-  bool RefineActiveSet(KktSolver* kkt, Vector* dx, Vector* dlambda);
+  // linearised end, up to max_num_active_set_iterations times. Blocks with
+  // a dense Π_N Jacobian are not refined, so J enters unscaled.
+  void RefineActiveSet(KktSolver* kkt, Vector* dx, Vector* dlambda);
 
   // One KKT solve, re-solved with more regularization while the step is
   // much longer than the iterate. False, with `failure`, when the linear
@@ -306,11 +306,6 @@ class PdalMinimizer {
   // Merits at the last iterations of the current subproblem (μ, λ_e fixed),
   // for the nonmonotone line search.
   std::deque<double> recent_merits_;
-  // From the last ComputeNewtonStep, for RefineActiveSet: the Jacobian of
-  // the system solved (J, or J with dense blocks' rows scaled).
-  const Evaluator::SparseMatrix* newton_jacobian_ = nullptr;
-  // The evaluator's cost at the iterate (trial points overwrite it).
-  double iterate_cost_ = 0.0;
   InfeasibilityDetector infeasibility_;
 };
 
@@ -455,7 +450,7 @@ bool PdalMinimizer::ComputeNewtonStep(KktSolver* kkt, Vector* dx,
   // A block with a dense Π_N Jacobian P = S² enters with rows S J (see
   // docs/algorithm.md): the condensed system is then H + Jᵀ P J/μ, and r_x
   // takes λ⁺ − S(λ⁺ − λ) on its rows, which is λ for S = I, λ⁺ for S = 0.
-  newton_jacobian_ = &evaluator_->jacobian();
+  const Evaluator::SparseMatrix* jacobian = &evaluator_->jacobian();
   if (!projector_.dense_blocks().empty()) {
     scaled_jacobian_ = evaluator_->jacobian();
     if (!projector_.ScaleDenseRows(&scaled_jacobian_)) {
@@ -464,7 +459,7 @@ bool PdalMinimizer::ComputeNewtonStep(KktSolver* kkt, Vector* dx,
                 "share one column pattern.");
       return false;
     }
-    newton_jacobian_ = &scaled_jacobian_;
+    jacobian = &scaled_jacobian_;
   }
   if (options_.rho > 0.0) {
     Evaluator::SparseMatrix* h = evaluator_->mutable_hessian();
@@ -477,8 +472,8 @@ bool PdalMinimizer::ComputeNewtonStep(KktSolver* kkt, Vector* dx,
   KktSolveStats stats;
   double extra_regularization = 0.0;
   std::string failure;
-  if (!SolveWithStepLimit(kkt, *newton_jacobian_, active_, r_x, r_lambda, dx,
-                          dlambda, &stats, &extra_regularization, &failure)) {
+  if (!SolveWithStepLimit(kkt, *jacobian, active_, r_x, r_lambda, dx, dlambda,
+                          &stats, &extra_regularization, &failure)) {
     Terminate(TerminationType::FAILURE, failure);
     return false;
   }
@@ -527,7 +522,7 @@ void PdalMinimizer::NewtonResiduals(const std::vector<bool>& active,
   if (options_.rho > 0.0) *r_x += ProximalGradient(x_);
 }
 
-bool PdalMinimizer::RefineActiveSet(KktSolver* kkt, Vector* dx,
+void PdalMinimizer::RefineActiveSet(KktSolver* kkt, Vector* dx,
                                     Vector* dlambda) {
   // The Newton system linearises Π_N at s = c + μλ_e, so a constraint that
   // is inactive at s is ignored by the step even when the step crosses it
@@ -539,7 +534,7 @@ bool PdalMinimizer::RefineActiveSet(KktSolver* kkt, Vector* dx,
   // (docs/algorithm.md).
   const int max_rounds = options_.max_num_active_set_iterations;
   if (max_rounds <= 0 || m_ == 0 || !projector_.dense_blocks().empty()) {
-    return false;
+    return;
   }
   const Vector first_dx = *dx;
   const Vector first_dlambda = *dlambda;
@@ -566,8 +561,8 @@ bool PdalMinimizer::RefineActiveSet(KktSolver* kkt, Vector* dx,
     // benchmark slower than it saved).
     Vector round_dx, round_dlambda;
     if (!kkt->SolveWithLastFactorization(
-            evaluator_->hessian(), *newton_jacobian_, model_active, mu_, r_x,
-            r_lambda, changed + kExtraGmresIterations, &round_dx,
+            evaluator_->hessian(), evaluator_->jacobian(), model_active, mu_,
+            r_x, r_lambda, changed + kExtraGmresIterations, &round_dx,
             &round_dlambda)) {
       break;
     }
@@ -592,9 +587,7 @@ bool PdalMinimizer::RefineActiveSet(KktSolver* kkt, Vector* dx,
   if (refined && !(MeritDirectionalDerivative(*dx, *dlambda) < 0.0)) {
     *dx = first_dx;
     *dlambda = first_dlambda;
-    refined = false;
   }
-  return refined;
 }
 
 bool PdalMinimizer::SolveWithStepLimit(
@@ -660,7 +653,7 @@ double PdalMinimizer::MeritDirectionalDerivative(const Vector& dx,
 bool PdalMinimizer::SearchAlongStep(const Vector& c, const Vector& dx,
                                     const Vector& dlambda, StepInfo* step) {
   const double directional_derivative = MeritDirectionalDerivative(dx, dlambda);
-  const double merit0 = Merit(iterate_cost_, c, lambda_, x_);
+  const double merit0 = Merit(evaluator_->cost(), c, lambda_, x_);
 
   x_trial_.resize(x_.size());
   Vector c_trial;
@@ -804,9 +797,8 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
   double previous_cost = 0.0;
   for (int iteration = 0;; ++iteration) {
     UpdateShiftedConstraints();
-    // Copies: line-search trials overwrite the evaluator's values.
+    // A copy: line-search trials overwrite the evaluator's values.
     const Vector c = evaluator_->constraints();
-    iterate_cost_ = evaluator_->cost();
     const double violation = projector_.Violation(c);
     // Two multiplier estimates certify optimality: λ⁺ = Π_N(c + μλ_e)/μ and
     // the dual iterate λ. λ⁺ is exact in the limit but carries the rounding
