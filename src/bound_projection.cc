@@ -17,6 +17,7 @@ BoundProjection::BoundProjection(const Program& program) {
       const int coordinate = block.bounded_coordinates[k];
       coordinates_.push_back({variable.ambient_offset + coordinate,
                               variable.tangent_offset + coordinate,
+                              block.row_offset + static_cast<int>(k),
                               box->lower()[k], box->upper()[k]});
     }
   }

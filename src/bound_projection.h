@@ -24,19 +24,22 @@ class BoundProjection {
  public:
   explicit BoundProjection(const Program& program);
 
+  struct Coordinate {
+    int ambient = 0;  // index into x
+    int tangent = 0;  // index into dx (equal offsets within the block)
+    int row = 0;      // the bound's row in c
+    double lower = 0.0;
+    double upper = 0.0;
+  };
+
   bool empty() const { return coordinates_.empty(); }
+  const std::vector<Coordinate>& coordinates() const { return coordinates_; }
 
   // Clamps the bounded coordinates of the state vector x (ambient) into
   // their bounds. Returns true if any coordinate moved.
   bool Project(Eigen::VectorXd* x) const;
 
  private:
-  struct Coordinate {
-    int ambient = 0;  // index into x
-    int tangent = 0;  // index into dx (equal offsets within the block)
-    double lower = 0.0;
-    double upper = 0.0;
-  };
   std::vector<Coordinate> coordinates_;
 };
 

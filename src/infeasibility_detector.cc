@@ -9,6 +9,13 @@ namespace proxnlp::internal {
 bool InfeasibilityDetector::Update(double mu, double violation,
                                    const Eigen::SparseMatrix<double>& jacobian,
                                    const Eigen::VectorXd& normal) {
+  return Update(mu, violation, jacobian, normal, jacobian.transpose() * normal);
+}
+
+bool InfeasibilityDetector::Update(double mu, double violation,
+                                   const Eigen::SparseMatrix<double>& jacobian,
+                                   const Eigen::VectorXd& normal,
+                                   const Eigen::VectorXd& gradient) {
   // Only at the floor (with room for rounding in max(μ·factor, μ_min)) and
   // only while infeasible; anything else restarts the count.
   if (!(mu <= options_.mu_min * (1.0 + 1e-12)) ||
@@ -36,7 +43,6 @@ bool InfeasibilityDetector::Update(double mu, double violation,
     }
     jacobian_norm = std::max(jacobian_norm, sum);
   }
-  const Eigen::VectorXd gradient = jacobian.transpose() * normal;
   const double stationarity =
       gradient.size() == 0 ? 0.0 : gradient.lpNorm<Eigen::Infinity>();
   const double scale = jacobian_norm * normal.lpNorm<Eigen::Infinity>();

@@ -46,6 +46,13 @@ class InfeasibilityDetector {
   bool Update(double mu, double violation,
               const Eigen::SparseMatrix<double>& jacobian,
               const Eigen::VectorXd& normal);
+  // The same with the violation's gradient JᵀΠ_N(c) given, for a caller
+  // whose iterates are held in a box: the components the box blocks
+  // (at a bound, pointing out of it for a descent step) are left out, since
+  // the violation cannot be decreased along them.
+  bool Update(double mu, double violation,
+              const Eigen::SparseMatrix<double>& jacobian,
+              const Eigen::VectorXd& normal, const Eigen::VectorXd& gradient);
 
   const std::string& message() const { return message_; }
 

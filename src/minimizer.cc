@@ -36,6 +36,8 @@ constexpr double kMinStepRegularization = 1e-4;
 // up to k = 19 (on the HS set 2k + 10 gives the same results).
 constexpr int kMaxActiveSetChanges = 20;
 constexpr int kExtraGmresIterations = 20;
+// Re-solves of a step whose set of coordinates fixed at their bound changed.
+constexpr int kMaxBindingResolves = 3;
 // A step of at most this × max(1, ‖x‖∞) counts as not moving x.
 constexpr double kStalledStepRatio =
     16.0 * std::numeric_limits<double>::epsilon();
@@ -91,8 +93,9 @@ class PdalMinimizer {
   void UpdateShiftedConstraints() {
     shifted_ = evaluator_->constraints() + mu_ * lambda_e_;
     projector_.ProxResidual(shifted_, mu_, &normal_);
-    lambda_plus_ = normal_ / mu_;
     projector_.ComputeProxActiveSet(shifted_, mu_, &active_);
+    ClearHardBoundRows(&active_, &normal_);
+    lambda_plus_ = normal_ / mu_;
     if (!projector_.dense_blocks().empty()) {
       projector_.ComputeDenseJacobians(shifted_, mu_);
     }
@@ -200,6 +203,74 @@ class PdalMinimizer {
   // Callbacks and limits; true (after Terminate) when the run must stop.
   bool StopRequested(const IterationSummary& row, double now);
 
+  // Hard bounds (options_.hard_parameter_bounds): the Euclidean parameter
+  // bounds are kept by projection, as in Bertsekas's projected Newton
+  // method, not as augmented-Lagrangian rows. Their rows stay in c but are
+  // never active and carry λ = λ_e = 0 in the iteration; their multipliers
+  // are read off the Lagrangian gradient for the certificate.
+  void ClearHardBoundRows(std::vector<bool>* active, Vector* normal) const {
+    if (!hard_bounds_) return;
+    for (const BoundProjection::Coordinate& k : bounds_.coordinates()) {
+      (*active)[k.row] = false;
+      (*normal)[k.row] = 0.0;
+    }
+  }
+  // Writes into λ's hard-bound rows the multipliers that cancel ∇F + Jᵀλ
+  // on the coordinates at a bound, where their sign puts them in the
+  // normal cone of the box (and 0 elsewhere).
+  void FillBoundMultipliers(Vector* lambda) const;
+  // The binding set: coordinates at a bound that the merit's gradient
+  // pushes out of the box. They are fixed (dx = 0) in the Newton step.
+  void ComputeBindingSet();
+  // Writes H with the binding coordinates' rows and columns replaced by
+  // those of the identity into the evaluator's H (whose unmasked values
+  // are `hessian`, plus `regularization` on the diagonal), and J with their
+  // columns zeroed into masked_jacobian_.
+  void MaskBindingCoordinates(const Evaluator::SparseMatrix& hessian,
+                              double regularization);
+  // After a solve with the binding set fixed: fixes the coordinates at a
+  // bound that dx would carry out of the box and, when `release`, frees the
+  // fixed ones where the step's predicted Lagrangian gradient
+  // ∇L + H dx + J_Aᵀdλ (`predicted`) points into it. Each coordinate changes
+  // at most once per step, so the re-solves cannot cycle. True if the set
+  // changed.
+  bool UpdateBindingSetFromStep(const Vector& dx, const Vector* predicted);
+  void ZeroBindingRows(Vector* r_x) const {
+    for (int index : binding_) (*r_x)[bounds_.coordinates()[index].tangent] = 0.0;
+  }
+  const Evaluator::SparseMatrix& NewtonJacobian() const {
+    return binding_.empty() ? evaluator_->jacobian() : masked_jacobian_;
+  }
+  bool AtLower(const BoundProjection::Coordinate& k) const {
+    return x_[k.ambient] <= k.lower;
+  }
+  bool AtUpper(const BoundProjection::Coordinate& k) const {
+    return x_[k.ambient] >= k.upper;
+  }
+  // The merit's x-gradient at the iterate.
+  Vector MeritGradient() const;
+  // JᵀΠ_N(c), the gradient of ½‖Π_N(c)‖², without the components hard
+  // bounds block: at a bound, those a descent step would push out.
+  Vector ViolationGradient(const Vector& normal) const {
+    Vector gradient = evaluator_->jacobian().transpose() * normal;
+    if (hard_bounds_) {
+      for (const BoundProjection::Coordinate& k : bounds_.coordinates()) {
+        const double g = gradient[k.tangent];
+        if ((AtLower(k) && g > 0.0) || (AtUpper(k) && g < 0.0)) {
+          gradient[k.tangent] = 0.0;
+        }
+      }
+    }
+    return gradient;
+  }
+  // The merit's slope along the path Π_box(x + α dx) at α = 0: the
+  // coordinates at a bound that dx pushes outwards do not move.
+  double ProjectedDirectionalDerivative(const Vector& dx,
+                                        const Vector& dlambda) const;
+  // Solves the Newton system once, with the binding coordinates fixed.
+  bool SolveForBindingSet(KktSolver* kkt, Vector* dx, Vector* dlambda,
+                          KktSolveStats* stats, double* extra_regularization);
+
   // BCL outer updates while the subproblem is solved to ω. False (after
   // Terminate) when the problem is found infeasible.
   bool UpdateOuterLoop(const Vector& c, double violation,
@@ -302,6 +373,12 @@ class PdalMinimizer {
   double linear_solver_time_ = 0.0;
   // ‖α dx‖∞ of the last accepted step (0 before the first).
   double last_step_norm_ = 0.0;
+  bool hard_bounds_ = false;
+  // Indices into bounds_.coordinates() fixed in the current step, and the
+  // coordinates whose status a re-solve of this step already changed.
+  std::vector<int> binding_;
+  std::vector<bool> binding_toggled_;
+  Evaluator::SparseMatrix masked_jacobian_;
   Eigen::MatrixXd bfgs_;
   // Merits at the last iterations of the current subproblem (μ, λ_e fixed),
   // for the nonmonotone line search.
@@ -390,7 +467,9 @@ bool PdalMinimizer::UpdateOuterLoop(const Vector& c, double violation,
     const bool stalled =
         update == 0 && last_step_norm_ > 0.0 &&
         last_step_norm_ <= kStalledStepRatio * std::max(1.0, InfNorm(x_));
-    if (!stalled && InfNorm(LagrangianGradient(lambda_plus_)) > omega_) {
+    Vector plus_estimate = lambda_plus_;
+    FillBoundMultipliers(&plus_estimate);
+    if (!stalled && InfNorm(LagrangianGradient(plus_estimate)) > omega_) {
       return true;
     }
     ++*outer_iterations;
@@ -427,8 +506,7 @@ bool PdalMinimizer::UpdateOuterLoop(const Vector& c, double violation,
       // no feasible point is reachable from here.
       Vector normal;
       projector_.ProjectOnNormalCone(c, &normal);
-      const double stationarity =
-          InfNorm(evaluator_->jacobian().transpose() * normal);
+      const double stationarity = InfNorm(ViolationGradient(normal));
       if (stationarity <= options_.dual_tolerance) {
         Terminate(TerminationType::INFEASIBLE,
                   "Converged to a stationary point of the constraint "
@@ -447,12 +525,90 @@ bool PdalMinimizer::UpdateOuterLoop(const Vector& c, double violation,
 
 bool PdalMinimizer::ComputeNewtonStep(KktSolver* kkt, Vector* dx,
                                       Vector* dlambda, StepInfo* step) {
+  if (options_.rho > 0.0) {
+    Evaluator::SparseMatrix* h = evaluator_->mutable_hessian();
+    for (int index : evaluator_->hessian_diagonal()) {
+      h->valuePtr()[index] += options_.rho;
+    }
+  }
+  KktSolveStats stats;
+  double extra_regularization = 0.0;
+  if (!hard_bounds_) {
+    if (!SolveForBindingSet(kkt, dx, dlambda, &stats, &extra_regularization)) {
+      return false;
+    }
+    step->regularization = stats.regularization + extra_regularization;
+    return true;
+  }
+  ComputeBindingSet();
+  const Evaluator::SparseMatrix unmasked_hessian = evaluator_->hessian();
+  MaskBindingCoordinates(unmasked_hessian, 0.0);
+  if (!SolveForBindingSet(kkt, dx, dlambda, &stats, &extra_regularization)) {
+    return false;
+  }
+  // The binding set read off the gradient misses what the step itself
+  // shows: a coordinate at its bound that the step pushes out (its
+  // projection would then distort the step of the others), and, when the
+  // model is convex (no inertia correction) and without cone blocks, a
+  // fixed coordinate whose predicted Lagrangian gradient points into the
+  // box (the step would rather move it inwards). Such steps are re-solved
+  // with the corrected set, a few times at most. HS set: 104 → 107 solved
+  // with hard bounds; parking-garage 44 → 17 iterations with the release
+  // (docs/benchmarks.md).
+  const Vector first_dx = *dx;
+  const Vector first_dlambda = *dlambda;
+  const std::vector<int> first_binding = binding_;
+  const double first_extra_regularization = extra_regularization;
+  Vector lagrangian_gradient, unused_r_lambda;
+  NewtonResiduals(active_, lambda_plus_, Vector::Zero(m_),
+                  &lagrangian_gradient, &unused_r_lambda);
+  bool resolved = false;
+  for (int resolve = 0; resolve < kMaxBindingResolves; ++resolve) {
+    Vector predicted;
+    const bool release = projector_.dense_blocks().empty() &&
+                         stats.regularization + extra_regularization == 0.0;
+    if (release) {
+      predicted = lagrangian_gradient;
+      predicted.noalias() +=
+          unmasked_hessian.selfadjointView<Eigen::Lower>() * *dx;
+      if (m_ > 0) {
+        Vector active_dlambda = *dlambda;
+        for (int i = 0; i < m_; ++i) {
+          if (!active_[i]) active_dlambda[i] = 0.0;
+        }
+        predicted.noalias() +=
+            evaluator_->jacobian().transpose() * active_dlambda;
+      }
+    }
+    if (!UpdateBindingSetFromStep(*dx, release ? &predicted : nullptr)) break;
+    MaskBindingCoordinates(unmasked_hessian, extra_regularization);
+    if (!SolveForBindingSet(kkt, dx, dlambda, &stats, &extra_regularization)) {
+      return false;
+    }
+    resolved = true;
+  }
+  // A re-solved step must still descend along the projected path; the
+  // first one does (the binding set makes it so, Bertsekas 1982).
+  if (resolved && !(ProjectedDirectionalDerivative(*dx, *dlambda) < 0.0)) {
+    *dx = first_dx;
+    *dlambda = first_dlambda;
+    binding_ = first_binding;
+    extra_regularization = first_extra_regularization;
+    MaskBindingCoordinates(unmasked_hessian, extra_regularization);
+  }
+  step->regularization = stats.regularization + extra_regularization;
+  return true;
+}
+
+bool PdalMinimizer::SolveForBindingSet(KktSolver* kkt, Vector* dx,
+                                       Vector* dlambda, KktSolveStats* stats,
+                                       double* extra_regularization) {
   // A block with a dense Π_N Jacobian P = S² enters with rows S J (see
   // docs/algorithm.md): the condensed system is then H + Jᵀ P J/μ, and r_x
   // takes λ⁺ − S(λ⁺ − λ) on its rows, which is λ for S = I, λ⁺ for S = 0.
-  const Evaluator::SparseMatrix* jacobian = &evaluator_->jacobian();
+  const Evaluator::SparseMatrix* jacobian = &NewtonJacobian();
   if (!projector_.dense_blocks().empty()) {
-    scaled_jacobian_ = evaluator_->jacobian();
+    scaled_jacobian_ = NewtonJacobian();
     if (!projector_.ScaleDenseRows(&scaled_jacobian_)) {
       Terminate(TerminationType::FAILURE,
                 "Internal error: a constraint block's Jacobian rows do not "
@@ -461,24 +617,17 @@ bool PdalMinimizer::ComputeNewtonStep(KktSolver* kkt, Vector* dx,
     }
     jacobian = &scaled_jacobian_;
   }
-  if (options_.rho > 0.0) {
-    Evaluator::SparseMatrix* h = evaluator_->mutable_hessian();
-    for (int index : evaluator_->hessian_diagonal()) {
-      h->valuePtr()[index] += options_.rho;
-    }
-  }
   Vector r_x, r_lambda;
   NewtonResiduals(active_, lambda_plus_, Vector::Zero(m_), &r_x, &r_lambda);
-  KktSolveStats stats;
-  double extra_regularization = 0.0;
+  ZeroBindingRows(&r_x);
   std::string failure;
   if (!SolveWithStepLimit(kkt, *jacobian, active_, r_x, r_lambda, dx, dlambda,
-                          &stats, &extra_regularization, &failure)) {
+                          stats, extra_regularization, &failure)) {
     Terminate(TerminationType::FAILURE, failure);
     return false;
   }
-  ++(stats.used_condensed_system ? summary_->num_condensed_linear_solves
-                                 : summary_->num_full_kkt_linear_solves);
+  ++(stats->used_condensed_system ? summary_->num_condensed_linear_solves
+                                  : summary_->num_full_kkt_linear_solves);
   // The solver's dual unknown w on a dense block is in S-coordinates:
   // dλ = (λ⁺ − λ) + S(w − (λ⁺ − λ)), i.e. P J dx/μ + λ⁺ − λ.
   for (const ConstraintProjector::DenseBlock& block :
@@ -488,8 +637,96 @@ bool PdalMinimizer::ComputeNewtonStep(KktSolver* kkt, Vector* dx,
     auto d = dlambda->segment(block.row_offset, block.size);
     d = gap + block.square_root * (Vector(d) - gap);
   }
-  step->regularization = stats.regularization + extra_regularization;
   return true;
+}
+
+void PdalMinimizer::ComputeBindingSet() {
+  binding_.clear();
+  const auto& coordinates = bounds_.coordinates();
+  binding_toggled_.assign(coordinates.size(), false);
+  const Vector g = MeritGradient();
+  for (int index = 0; index < static_cast<int>(coordinates.size()); ++index) {
+    const BoundProjection::Coordinate& k = coordinates[index];
+    if ((AtLower(k) && g[k.tangent] > 0.0) ||
+        (AtUpper(k) && g[k.tangent] < 0.0)) {
+      binding_.push_back(index);
+    }
+  }
+}
+
+bool PdalMinimizer::UpdateBindingSetFromStep(const Vector& dx,
+                                             const Vector* predicted) {
+  const auto& coordinates = bounds_.coordinates();
+  std::vector<bool> is_binding(coordinates.size(), false);
+  for (int index : binding_) is_binding[index] = true;
+  std::vector<int> next;
+  bool changed = false;
+  for (int index = 0; index < static_cast<int>(coordinates.size()); ++index) {
+    const BoundProjection::Coordinate& k = coordinates[index];
+    const int t = k.tangent;
+    bool binding = is_binding[index];
+    if (!binding_toggled_[index]) {
+      if (binding) {
+        // A fixed variable (lower = upper) is never released.
+        binding = predicted == nullptr || k.lower == k.upper ||
+                  !(AtLower(k) ? (*predicted)[t] < 0.0 : (*predicted)[t] > 0.0);
+      } else {
+        const double end = x_[k.ambient] + dx[t];
+        binding = (AtLower(k) && end < k.lower) || (AtUpper(k) && end > k.upper);
+      }
+      if (binding != is_binding[index]) {
+        binding_toggled_[index] = true;
+        changed = true;
+      }
+    }
+    if (binding) next.push_back(index);
+  }
+  binding_.swap(next);
+  return changed;
+}
+
+void PdalMinimizer::MaskBindingCoordinates(
+    const Evaluator::SparseMatrix& hessian, double regularization) {
+  Evaluator::SparseMatrix* h = evaluator_->mutable_hessian();
+  *h = hessian;
+  if (regularization > 0.0) {
+    for (int index : evaluator_->hessian_diagonal()) {
+      h->valuePtr()[index] += regularization;
+    }
+  }
+  if (binding_.empty()) return;
+  std::vector<bool> fixed(n_, false);
+  for (int index : binding_) fixed[bounds_.coordinates()[index].tangent] = true;
+  for (int col = 0; col < h->outerSize(); ++col) {
+    for (Evaluator::SparseMatrix::InnerIterator it(*h, col); it; ++it) {
+      if (fixed[it.row()] || fixed[col]) {
+        it.valueRef() = it.row() == col ? 1.0 : 0.0;
+      }
+    }
+  }
+  masked_jacobian_ = evaluator_->jacobian();
+  for (int col = 0; col < masked_jacobian_.outerSize(); ++col) {
+    if (!fixed[col]) continue;
+    for (Evaluator::SparseMatrix::InnerIterator it(masked_jacobian_, col); it;
+         ++it) {
+      it.valueRef() = 0.0;
+    }
+  }
+}
+
+void PdalMinimizer::FillBoundMultipliers(Vector* lambda) const {
+  if (!hard_bounds_) return;
+  for (const BoundProjection::Coordinate& k : bounds_.coordinates()) {
+    (*lambda)[k.row] = 0.0;
+  }
+  Vector g = evaluator_->gradient();
+  g.noalias() += evaluator_->jacobian().transpose() * *lambda;
+  for (const BoundProjection::Coordinate& k : bounds_.coordinates()) {
+    const double gradient = g[k.tangent];
+    if ((AtLower(k) && gradient > 0.0) || (AtUpper(k) && gradient < 0.0)) {
+      (*lambda)[k.row] = -gradient;
+    }
+  }
 }
 
 void PdalMinimizer::NewtonResiduals(const std::vector<bool>& active,
@@ -541,19 +778,21 @@ void PdalMinimizer::RefineActiveSet(KktSolver* kkt, Vector* dx,
   std::vector<bool> model_active = active_;
   bool refined = false;
   for (int round = 1; round <= max_rounds; ++round) {
-    const Vector shift = evaluator_->jacobian() * *dx;
+    const Vector shift = NewtonJacobian() * *dx;
     const Vector predicted = shifted_ + shift;
     std::vector<bool> next_active;
     projector_.ComputeProxActiveSet(predicted, mu_, &next_active);
+    Vector normal;
+    projector_.ProxResidual(predicted, mu_, &normal);
+    ClearHardBoundRows(&next_active, &normal);
     if (next_active == model_active) break;
     model_active.swap(next_active);
     int changed = 0;
     for (int i = 0; i < m_; ++i) changed += model_active[i] != active_[i];
     if (changed > kMaxActiveSetChanges) break;
-    Vector normal;
-    projector_.ProxResidual(predicted, mu_, &normal);
     Vector r_x, r_lambda;
     NewtonResiduals(model_active, normal / mu_, shift, &r_x, &r_lambda);
+    ZeroBindingRows(&r_x);
     // k changed rows are a change of rank ≤ 2k of the matrix the solver
     // has factored, so GMRES preconditioned by that factor solves the round
     // in at most 2k + 1 products (exact arithmetic), with no new
@@ -561,14 +800,17 @@ void PdalMinimizer::RefineActiveSet(KktSolver* kkt, Vector* dx,
     // benchmark slower than it saved).
     Vector round_dx, round_dlambda;
     if (!kkt->SolveWithLastFactorization(
-            evaluator_->hessian(), evaluator_->jacobian(), model_active, mu_,
+            evaluator_->hessian(), NewtonJacobian(), model_active, mu_,
             r_x, r_lambda, changed + kExtraGmresIterations, &round_dx,
             &round_dlambda)) {
       break;
     }
     // GMRES checks no inertia: the model must at least curve upwards along
     // the step, (H + δI + J_AᵀJ_A/μ) positive on dx.
-    const Vector j_dx = evaluator_->jacobian() * round_dx;
+    // GMRES leaves the binding coordinates at rounding level; they are
+    // fixed.
+    ZeroBindingRows(&round_dx);
+    const Vector j_dx = NewtonJacobian() * round_dx;
     double curvature =
         round_dx.dot(evaluator_->hessian().selfadjointView<Eigen::Lower>() *
                      round_dx) +
@@ -627,9 +869,8 @@ bool PdalMinimizer::SolveWithStepLimit(
   }
 }
 
-double PdalMinimizer::MeritDirectionalDerivative(const Vector& dx,
-                                                 const Vector& dlambda) const {
-  // ∇_x M = ∇F + Jᵀλ⁺ + J_Aᵀ(λ⁺ − λ) (+ prox), ∇_λ M = −μ(λ⁺ − λ).
+Vector PdalMinimizer::MeritGradient() const {
+  // ∇_x M = ∇F + Jᵀλ⁺ + J_Aᵀ(λ⁺ − λ) (+ prox).
   // In general the weights are λ⁺ + P(λ⁺ − λ), P = ∂Π_N/∂s.
   Vector weights = 2.0 * lambda_plus_ - lambda_;
   for (int i = 0; i < m_; ++i) {
@@ -647,7 +888,25 @@ double PdalMinimizer::MeritDirectionalDerivative(const Vector& dx,
     merit_gradient.noalias() += evaluator_->jacobian().transpose() * weights;
   }
   if (options_.rho > 0.0) merit_gradient += ProximalGradient(x_);
-  return merit_gradient.dot(dx) - mu_ * (lambda_plus_ - lambda_).dot(dlambda);
+  return merit_gradient;
+}
+
+double PdalMinimizer::MeritDirectionalDerivative(const Vector& dx,
+                                                 const Vector& dlambda) const {
+  // ∇_λ M = −μ(λ⁺ − λ).
+  return MeritGradient().dot(dx) - mu_ * (lambda_plus_ - lambda_).dot(dlambda);
+}
+
+double PdalMinimizer::ProjectedDirectionalDerivative(
+    const Vector& dx, const Vector& dlambda) const {
+  Vector moved = dx;
+  for (const BoundProjection::Coordinate& k : bounds_.coordinates()) {
+    if ((AtLower(k) && dx[k.tangent] < 0.0) ||
+        (AtUpper(k) && dx[k.tangent] > 0.0)) {
+      moved[k.tangent] = 0.0;
+    }
+  }
+  return MeritDirectionalDerivative(moved, dlambda);
 }
 
 bool PdalMinimizer::SearchAlongStep(const Vector& c, const Vector& dx,
@@ -666,6 +925,8 @@ bool PdalMinimizer::SearchAlongStep(const Vector& c, const Vector& dx,
       trial_error = "Plus gave a non-finite or invalid point";
       return std::numeric_limits<double>::infinity();
     }
+    // The search runs along the projected path Π_box(x + α dx).
+    if (hard_bounds_) bounds_.Project(&x_trial_);
     if (!evaluator_->EvaluateValues(x_trial_.data(), &cost_trial, &c_trial,
                                     &trial_error)) {
       return std::numeric_limits<double>::infinity();
@@ -716,6 +977,7 @@ bool PdalMinimizer::RetreatAlongStep(const Vector& x_old,
     if (alpha < options_.min_step_size) alpha = 0.0;
     const Vector scaled_step = alpha * dx;
     if (evaluator_->Plus(x_old.data(), scaled_step.data(), x_.data())) {
+      if (hard_bounds_) bounds_.Project(&x_);
       lambda_ = lambda_old + alpha * dlambda;
       if (Evaluate(error)) {
         step->step_size = alpha;
@@ -759,6 +1021,13 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
   x_e_ = x_;
   lambda_ = lambda0;
   lambda_e_ = lambda0;
+  hard_bounds_ = options_.hard_parameter_bounds && !bounds_.empty();
+  if (hard_bounds_) {
+    for (const BoundProjection::Coordinate& k : bounds_.coordinates()) {
+      lambda_[k.row] = 0.0;
+      lambda_e_[k.row] = 0.0;
+    }
+  }
   mu_ = options_.mu_init;
   ResetTolerances();
   if (quasi_newton_) bfgs_ = Eigen::MatrixXd::Identity(n_, n_);
@@ -804,16 +1073,23 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
     // the dual iterate λ. λ⁺ is exact in the limit but carries the rounding
     // error of c amplified by 1/μ, which dominates once μ is tiny; λ is
     // smooth. Report the better certificate; both are checked in full.
-    const Vector* certificate = &lambda_plus_;
-    KktResiduals kkt_residuals = ComputeKktResiduals(c, lambda_plus_);
+    // With hard bounds each estimate takes the bound multipliers that match
+    // it.
+    Vector plus_estimate = lambda_plus_;
+    Vector iterate_estimate = lambda_;
+    FillBoundMultipliers(&plus_estimate);
+    FillBoundMultipliers(&iterate_estimate);
+    const Vector* certificate = &plus_estimate;
+    KktResiduals kkt_residuals = ComputeKktResiduals(c, plus_estimate);
     if (m_ > 0) {
-      const KktResiduals with_iterate = ComputeKktResiduals(c, lambda_);
+      const KktResiduals with_iterate =
+          ComputeKktResiduals(c, iterate_estimate);
       auto scaled = [&](const KktResiduals& r) {
         return std::max(r.dual / options_.dual_tolerance,
                         r.complementarity / options_.primal_tolerance);
       };
       if (scaled(with_iterate) < scaled(kkt_residuals)) {
-        certificate = &lambda_;
+        certificate = &iterate_estimate;
         kkt_residuals = with_iterate;
       }
     }
@@ -851,8 +1127,8 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
     if (m_ > 0) {
       Vector normal;
       projector_.ProjectOnNormalCone(c, &normal);
-      if (infeasibility_.Update(mu_, violation, evaluator_->jacobian(),
-                                normal)) {
+      if (infeasibility_.Update(mu_, violation, evaluator_->jacobian(), normal,
+                                ViolationGradient(normal))) {
         Terminate(TerminationType::INFEASIBLE, infeasibility_.message());
         break;
       }

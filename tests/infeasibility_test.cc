@@ -97,20 +97,40 @@ TEST(Infeasible, ContradictoryInequalities) {
 
 // Parameter bounds 0 ≤ x ≤ 1 against the BoxSet 2.5 ≤ x0 + x1 ≤ 3, which
 // needs x0 + x1 ≥ 2.5 > 2.
+void AddBoundsContradictingAConstraint(double* x, Problem* problem) {
+  problem->objective()->AddResidualBlock(NewToTarget<2>({0.0, 0.0}), nullptr,
+                                         x);
+  problem->AddConstraintBlock(NewAffine2(1, 1, 0), new BoxSet({2.5}, {3.0}),
+                              x);
+  for (int i = 0; i < 2; ++i) {
+    problem->objective()->SetParameterLowerBound(x, i, 0.0);
+    problem->objective()->SetParameterUpperBound(x, i, 1.0);
+  }
+}
+
+// Hard bounds (the default) hold x in the box, where the least violation
+// is at the corner x = (1, 1): the box row is violated by 0.5.
 TEST(Infeasible, BoundsContradictingAConstraint) {
   double x[2] = {0.5, 0.5};
   Problem problem;
-  problem.objective()->AddResidualBlock(NewToTarget<2>({0.0, 0.0}), nullptr, x);
-  problem.AddConstraintBlock(NewAffine2(1, 1, 0), new BoxSet({2.5}, {3.0}), x);
-  for (int i = 0; i < 2; ++i) {
-    problem.objective()->SetParameterLowerBound(x, i, 0.0);
-    problem.objective()->SetParameterUpperBound(x, i, 1.0);
-  }
+  AddBoundsContradictingAConstraint(x, &problem);
   Solver::Summary summary;
   Solve(Solver::Options(), &problem, &summary);
-  // Least ½‖violation‖²: x = (1 + t, 1 + t) with bound rows violated by t
-  // and the box row by 0.5 − 2t: minimising 2·½t² + ½(0.5 − 2t)² gives
-  // t = 1/6, so the ∞-norm of the violation is max(1/6, 1/6) = 1/6.
+  ExpectInfeasible(summary, 0.5);
+}
+
+// With the bounds as rows the violation is shared: x = (1 + t, 1 + t) with
+// bound rows violated by t and the box row by 0.5 − 2t; minimising
+// 2·½t² + ½(0.5 − 2t)² gives t = 1/6, so the ∞-norm of the violation is
+// max(1/6, 1/6) = 1/6.
+TEST(Infeasible, BoundRowsContradictingAConstraint) {
+  double x[2] = {0.5, 0.5};
+  Problem problem;
+  AddBoundsContradictingAConstraint(x, &problem);
+  Solver::Options options;
+  options.hard_parameter_bounds = false;
+  Solver::Summary summary;
+  Solve(options, &problem, &summary);
   ExpectInfeasible(summary, 1.0 / 6.0);
 }
 

@@ -1030,11 +1030,18 @@ TEST(SolverTest, BfgsSolvesHs71) {
 // --- Function failures during the solve --------------------------------------
 
 // x0 + x1, which cannot be evaluated where x0 > 0.5.
-class SumFailsBeyondHalf final : public ceres::SizedCostFunction<1, 2> {
+// c = x0 + x1, which cannot be evaluated where x0 > `limit`; records the
+// largest x0 it was asked to evaluate in `largest_x0` if given.
+class SumUndefinedBeyond final : public ceres::SizedCostFunction<1, 2> {
  public:
+  explicit SumUndefinedBeyond(double limit, double* largest_x0 = nullptr)
+      : limit_(limit), largest_x0_(largest_x0) {}
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
-    if (parameters[0][0] > 0.5) return false;
+    if (largest_x0_ != nullptr) {
+      *largest_x0_ = std::max(*largest_x0_, parameters[0][0]);
+    }
+    if (parameters[0][0] > limit_) return false;
     residuals[0] = parameters[0][0] + parameters[0][1];
     if (jacobians != nullptr && jacobians[0] != nullptr) {
       jacobians[0][0] = 1.0;
@@ -1042,6 +1049,10 @@ class SumFailsBeyondHalf final : public ceres::SizedCostFunction<1, 2> {
     }
     return true;
   }
+
+ private:
+  double limit_;
+  double* largest_x0_;
 };
 
 struct PullRight {
@@ -1062,20 +1073,22 @@ void AddPullPastABound(double* x, Problem* problem) {
   problem->objective()->AddResidualBlock(
       new ceres::AutoDiffCostFunction<PullRight, 2, 2>(new PullRight), nullptr,
       x);
-  problem->AddInequalityConstraintBlock(new SumFailsBeyondHalf, x);
+  problem->AddInequalityConstraintBlock(new SumUndefinedBeyond(0.5), x);
   problem->objective()->SetParameterUpperBound(x, 0, 0.0);
 }
 
 // A trial point where a function fails is rejected (shorter step), never
-// accepted: without the active-set rounds (which would place the first step
-// at the bound and never try the failing region) the first full Newton step
-// lands where the constraint fails.
+// accepted: with the bound as an augmented-Lagrangian row and without the
+// active-set rounds (which would place the first step at the bound and
+// never try the failing region) the first full Newton step lands where the
+// constraint fails.
 TEST(SolverTest, TrialPointsWhereAFunctionFailsAreNeverAccepted) {
   double x[2] = {-1.0, 0.0};
   Problem problem;
   AddPullPastABound(x, &problem);
   Recorder recorder;
   Solver::Options options = TightOptions();
+  options.hard_parameter_bounds = false;
   options.max_num_active_set_iterations = 0;
   options.callbacks = {&recorder};
   Solver::Summary summary;
@@ -1104,6 +1117,7 @@ TEST(SolverTest, ActiveSetRoundsPlaceTheFirstStepAtTheBound) {
   AddPullPastABound(x, &problem);
   Recorder recorder;
   Solver::Options options = TightOptions();
+  options.hard_parameter_bounds = false;
   options.callbacks = {&recorder};
   Solver::Summary summary;
   Solve(options, &problem, &summary);
@@ -1114,6 +1128,34 @@ TEST(SolverTest, ActiveSetRoundsPlaceTheFirstStepAtTheBound) {
   ASSERT_GE(recorder.rows.size(), 2u);
   EXPECT_EQ(recorder.rows[1].step_size, 1.0);
   EXPECT_EQ(recorder.rows[1].line_search_evaluations, 1);
+}
+
+// With hard bounds (the default) no point outside the box is evaluated,
+// so a function undefined right beyond the bound is safe; the bound's
+// multiplier, read off the Lagrangian gradient, certifies the solution
+// x* = (0, −3): ∂F/∂x0 = −2 there, cancelled by a multiplier of 2 on
+// x0 ≤ 0, and the constraint x0 + x1 ≤ 0 is inactive (−3).
+TEST(SolverTest, HardBoundsKeepEveryEvaluatedPointInTheBox) {
+  double x[2] = {-1.0, 0.0};
+  double largest_x0 = -std::numeric_limits<double>::infinity();
+  Problem problem;
+  problem.objective()->AddResidualBlock(
+      new ceres::AutoDiffCostFunction<PullRight, 2, 2>(new PullRight), nullptr,
+      x);
+  const ConstraintBlockId sum = problem.AddInequalityConstraintBlock(
+      new SumUndefinedBeyond(0.0, &largest_x0), x);
+  problem.objective()->SetParameterUpperBound(x, 0, 0.0);
+  const Solver::Options options = TightOptions();
+  Solver::Summary summary;
+  Solve(options, &problem, &summary);
+  ASSERT_EQ(summary.termination_type, TerminationType::CONVERGENCE)
+      << summary.FullReport();
+  EXPECT_LE(largest_x0, 0.0);
+  EXPECT_EQ(x[0], 0.0);
+  EXPECT_NEAR(x[1], -3.0, 1e-8);
+  EXPECT_LE(summary.dual_infeasibility, options.dual_tolerance);
+  EXPECT_NEAR(problem.GetMultipliers(sum)[0], 0.0, 1e-10);
+  EXPECT_LE(summary.num_iterations, 5);
 }
 
 // --- Termination outcomes ----------------------------------------------------

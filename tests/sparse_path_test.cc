@@ -285,7 +285,9 @@ TEST(SparsePath, SwingUpCholeskyMatchesDense) {
   const Outcome cholesky =
       SolveSwingUp(LinearSolverType::SPARSE_CHOLESKY, 1, kNoActiveSetRounds);
   ExpectSameIterates(dense, cholesky);
-  EXPECT_EQ(cholesky.summary.num_condensed_linear_solves +
+  // One solve per iteration, and more where a step was re-solved because
+  // the controls held at their bounds changed.
+  EXPECT_GE(cholesky.summary.num_condensed_linear_solves +
                 cholesky.summary.num_full_kkt_linear_solves,
             cholesky.summary.num_iterations);
 }

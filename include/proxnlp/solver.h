@@ -93,6 +93,19 @@ struct Solver {
     /// applied to blocks with a non-diagonal projection Jacobian (cones).
     int max_num_active_set_iterations = 5;
 
+    /// How parameter bounds (`ceres::Problem::SetParameterLowerBound` and
+    /// `SetParameterUpperBound`) on blocks without a manifold are kept.
+    /// true: every point the solver evaluates lies inside them. The step
+    /// holds the coordinates at a bound that the merit pushes outwards, the
+    /// line search runs along the step projected onto the box (Bertsekas's
+    /// projected Newton method), and the bound multipliers are read off the
+    /// Lagrangian gradient. Use it when the functions are undefined or
+    /// meaningless outside the bounds (logarithms, square roots, joint
+    /// limits of a model). false: bounds are augmented-Lagrangian rows like
+    /// any other constraint, and iterates may leave them until the solve
+    /// converges. Bounds on blocks with a manifold are always rows.
+    bool hard_parameter_bounds = true;
+
     // --- Augmented Lagrangian (BCL outer loop) ------------------------------
 
     /// Initial penalty parameter μ.
