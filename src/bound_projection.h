@@ -1,11 +1,8 @@
-// Parameter bounds of Euclidean variables as a box the starting point is
-// moved into. The bounds stay constraint rows of the pdAL problem (they have
-// multipliers and take part in the Newton step); this unit only lets the
-// minimizer start inside the box, as interior-point codes do, because many
-// objectives are undefined or meaningless outside their bounds (logarithms,
-// square roots, reciprocals). Keeping every iterate inside, by searching
-// along the step cut at the bounds, was tried and measured worse on the
-// Hock–Schittkowski set (91 solved instead of 96): the cut steps zigzag.
+// Parameter bounds of Euclidean variables as a box: the starting point is
+// moved into it (many objectives are undefined or meaningless outside their
+// bounds: logarithms, square roots, reciprocals), and with hard bounds
+// (Solver::Options::hard_parameter_bounds) every trial point too, and the
+// minimizer reads the coordinates' rows and positions from here.
 //
 // Variables with a manifold are left out: their ambient coordinates cannot
 // be clamped without leaving the manifold.
@@ -24,6 +21,7 @@ class BoundProjection {
  public:
   explicit BoundProjection(const Program& program);
 
+  // One bounded coordinate.
   struct Coordinate {
     int ambient = 0;  // index into x
     int tangent = 0;  // index into dx (equal offsets within the block)

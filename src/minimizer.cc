@@ -37,7 +37,7 @@ constexpr double kMinStepRegularization = 1e-4;
 constexpr int kMaxActiveSetChanges = 20;
 constexpr int kExtraGmresIterations = 20;
 // Re-solves of a step whose set of coordinates fixed at their bound changed.
-constexpr int kMaxBindingResolves = 3;
+constexpr int kMaxBindingResolves = 10;
 // A step of at most this × max(1, ‖x‖∞) counts as not moving x.
 constexpr double kStalledStepRatio =
     16.0 * std::numeric_limits<double>::epsilon();
@@ -552,9 +552,10 @@ bool PdalMinimizer::ComputeNewtonStep(KktSolver* kkt, Vector* dx,
   // model is convex (no inertia correction) and without cone blocks, a
   // fixed coordinate whose predicted Lagrangian gradient points into the
   // box (the step would rather move it inwards). Such steps are re-solved
-  // with the corrected set, a few times at most. HS set: 104 → 107 solved
-  // with hard bounds; parking-garage 44 → 17 iterations with the release
-  // (docs/benchmarks.md).
+  // with the corrected set, up to kMaxBindingResolves times. HS set: 104 →
+  // 107 solved with hard bounds; parking-garage ±0.5 m 44 → 19 iterations
+  // with the release, ±0.05 m 288 → 106 with 10 re-solves instead of 3
+  // (docs/algorithm.md).
   const Vector first_dx = *dx;
   const Vector first_dlambda = *dlambda;
   const std::vector<int> first_binding = binding_;
