@@ -267,6 +267,12 @@ class PdalMinimizer {
   // coordinates at a bound that dx pushes outwards do not move.
   double ProjectedDirectionalDerivative(const Vector& dx,
                                         const Vector& dlambda) const;
+  // With hard bounds: a step that does not descend along the projected path
+  // (the coordinates it would push out of the box at their bound hold still)
+  // is replaced by steepest descent of the merit on the free coordinates,
+  // dλ = λ⁺ − λ. Rare (TP 97 met it and, without this, cycled through nine
+  // points for 3000 iterations), but the line search needs descent.
+  void EnsureProjectedDescent(Vector* dx, Vector* dlambda) const;
   // Solves the Newton system once, with the binding coordinates fixed.
   bool SolveForBindingSet(KktSolver* kkt, Vector* dx, Vector* dlambda,
                           KktSolveStats* stats, double* extra_regularization);
@@ -641,6 +647,20 @@ bool PdalMinimizer::SolveForBindingSet(KktSolver* kkt, Vector* dx,
   return true;
 }
 
+void PdalMinimizer::EnsureProjectedDescent(Vector* dx, Vector* dlambda) const {
+  if (!hard_bounds_ || ProjectedDirectionalDerivative(*dx, *dlambda) < 0.0) {
+    return;
+  }
+  *dx = -MeritGradient();
+  for (const BoundProjection::Coordinate& k : bounds_.coordinates()) {
+    if ((AtLower(k) && (*dx)[k.tangent] < 0.0) ||
+        (AtUpper(k) && (*dx)[k.tangent] > 0.0)) {
+      (*dx)[k.tangent] = 0.0;
+    }
+  }
+  *dlambda = lambda_plus_ - lambda_;
+}
+
 void PdalMinimizer::ComputeBindingSet() {
   binding_.clear();
   const auto& coordinates = bounds_.coordinates();
@@ -912,6 +932,10 @@ double PdalMinimizer::ProjectedDirectionalDerivative(
 
 bool PdalMinimizer::SearchAlongStep(const Vector& c, const Vector& dx,
                                     const Vector& dlambda, StepInfo* step) {
+  // With hard bounds the search runs along the projected path, which
+  // EnsureProjectedDescent made a descent path; the test keeps the
+  // unprojected slope, the stricter one (with the projected slope the
+  // swing-up at N = 100 took 279 iterations instead of 178).
   const double directional_derivative = MeritDirectionalDerivative(dx, dlambda);
   const double merit0 = Merit(evaluator_->cost(), c, lambda_, x_);
 
@@ -1140,6 +1164,7 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
     Vector dx, dlambda;
     if (!ComputeNewtonStep(kkt.get(), &dx, &dlambda, &step)) break;
     RefineActiveSet(kkt.get(), &dx, &dlambda);
+    EnsureProjectedDescent(&dx, &dlambda);
     if (!SearchAlongStep(c, dx, dlambda, &step)) break;
 
     Vector gradient_old;
