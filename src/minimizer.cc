@@ -231,9 +231,10 @@ class PdalMinimizer {
   // After a solve with the binding set fixed: fixes the coordinates at a
   // bound that dx would carry out of the box and, when `release`, frees the
   // fixed ones where the step's predicted Lagrangian gradient
-  // ∇L + H dx + J_Aᵀdλ (`predicted`) points into it. Each coordinate changes
-  // at most once per step, so the re-solves cannot cycle. True if the set
-  // changed.
+  // ∇L + H dx + J_Aᵀdλ (`predicted`) points into it. A coordinate is
+  // released only if untouched in this step, and fixed again at most once
+  // after a release (the step then pushes it out all the same), so the
+  // re-solves cannot cycle. True if the set changed.
   bool UpdateBindingSetFromStep(const Vector& dx, const Vector* predicted);
   void ZeroBindingRows(Vector* r_x) const {
     for (int index : binding_) (*r_x)[bounds_.coordinates()[index].tangent] = 0.0;
@@ -262,6 +263,17 @@ class PdalMinimizer {
       }
     }
     return gradient;
+  }
+  // True if dx moves a coordinate at its bound out of the box.
+  bool PushesOutOfBox(const Vector& dx) const {
+    if (!hard_bounds_) return false;
+    for (const BoundProjection::Coordinate& k : bounds_.coordinates()) {
+      if ((AtLower(k) && dx[k.tangent] < 0.0) ||
+          (AtUpper(k) && dx[k.tangent] > 0.0)) {
+        return true;
+      }
+    }
+    return false;
   }
   // The merit's slope along the path Π_box(x + α dx) at α = 0: the
   // coordinates at a bound that dx pushes outwards do not move.
@@ -380,10 +392,10 @@ class PdalMinimizer {
   // ‖α dx‖∞ of the last accepted step (0 before the first).
   double last_step_norm_ = 0.0;
   bool hard_bounds_ = false;
-  // Indices into bounds_.coordinates() fixed in the current step, and the
-  // coordinates whose status a re-solve of this step already changed.
+  // Indices into bounds_.coordinates() fixed in the current step, and how
+  // often a re-solve of this step changed each coordinate's status.
   std::vector<int> binding_;
-  std::vector<bool> binding_toggled_;
+  std::vector<int> binding_changes_;
   Evaluator::SparseMatrix masked_jacobian_;
   Eigen::MatrixXd bfgs_;
   // Merits at the last iterations of the current subproblem (μ, λ_e fixed),
@@ -664,7 +676,7 @@ void PdalMinimizer::EnsureProjectedDescent(Vector* dx, Vector* dlambda) const {
 void PdalMinimizer::ComputeBindingSet() {
   binding_.clear();
   const auto& coordinates = bounds_.coordinates();
-  binding_toggled_.assign(coordinates.size(), false);
+  binding_changes_.assign(coordinates.size(), 0);
   const Vector g = MeritGradient();
   for (int index = 0; index < static_cast<int>(coordinates.size()); ++index) {
     const BoundProjection::Coordinate& k = coordinates[index];
@@ -686,19 +698,17 @@ bool PdalMinimizer::UpdateBindingSetFromStep(const Vector& dx,
     const BoundProjection::Coordinate& k = coordinates[index];
     const int t = k.tangent;
     bool binding = is_binding[index];
-    if (!binding_toggled_[index]) {
-      if (binding) {
-        // A fixed variable (lower = upper) is never released.
-        binding = predicted == nullptr || k.lower == k.upper ||
-                  !(AtLower(k) ? (*predicted)[t] < 0.0 : (*predicted)[t] > 0.0);
-      } else {
-        const double end = x_[k.ambient] + dx[t];
-        binding = (AtLower(k) && end < k.lower) || (AtUpper(k) && end > k.upper);
-      }
-      if (binding != is_binding[index]) {
-        binding_toggled_[index] = true;
-        changed = true;
-      }
+    if (binding && binding_changes_[index] == 0) {
+      // A fixed variable (lower = upper) is never released.
+      binding = predicted == nullptr || k.lower == k.upper ||
+                !(AtLower(k) ? (*predicted)[t] < 0.0 : (*predicted)[t] > 0.0);
+    } else if (!binding && binding_changes_[index] <= 1) {
+      const double end = x_[k.ambient] + dx[t];
+      binding = (AtLower(k) && end < k.lower) || (AtUpper(k) && end > k.upper);
+    }
+    if (binding != is_binding[index]) {
+      ++binding_changes_[index];
+      changed = true;
     }
     if (binding) next.push_back(index);
   }
@@ -840,6 +850,10 @@ void PdalMinimizer::RefineActiveSet(KktSolver* kkt, Vector* dx,
       if (model_active[i]) curvature += j_dx[i] * j_dx[i] / mu_;
     }
     if (!(curvature > 0.0)) break;
+    // With hard bounds the round must not push a coordinate at its bound
+    // out of the box: the projection would hold it and bend the step the
+    // binding set was chosen for (ur10_reach crawled at steps of 1e-7).
+    if (PushesOutOfBox(round_dx)) break;
     *dx = round_dx;
     *dlambda = round_dlambda;
     refined = true;
