@@ -99,6 +99,21 @@ TEST(InfeasibilityDetector, NonStationaryViolationIsNotInfeasible) {
             0);
 }
 
+TEST(InfeasibilityDetector, AGradientTheBoxBlocksIsStationary) {
+  // The same stalled violation, with the components of JᵀΠ_N(c) that a box
+  // blocks left out by the caller (iterates held in the box): nothing is
+  // left to decrease it along, so it is infeasible.
+  InfeasibilityDetector detector(Options());
+  const Sparse j = Jacobian(1.0);
+  const Eigen::VectorXd normal = Normal(0.5, 0.5);
+  const Eigen::VectorXd blocked = Eigen::VectorXd::Zero(j.cols());
+  int detected = 0;
+  for (int i = 1; i <= 20 && detected == 0; ++i) {
+    if (detector.Update(kMuMin, 0.5, j, normal, blocked)) detected = i;
+  }
+  EXPECT_EQ(detected, 4);
+}
+
 TEST(InfeasibilityDetector, LeavingTheFloorRestartsTheCount) {
   InfeasibilityDetector detector(Options());
   const Sparse j = Jacobian(1.0);

@@ -213,10 +213,12 @@ struct Solver {
     /// Number of factorisations (inertia correction included).
     int num_factorizations = 0;
     /// Newton steps solved through the condensed SPD system
-    /// (SPARSE_CHOLESKY).
+    /// (SPARSE_CHOLESKY). With hard parameter bounds a step may be solved
+    /// more than once, and each solve counts.
     int num_condensed_linear_solves = 0;
     /// Newton steps solved through an LDLᵀ of the full KKT matrix
-    /// (DENSE_LDLT, SPARSE_LDLT, and SPARSE_CHOLESKY's fallback).
+    /// (DENSE_LDLT, SPARSE_LDLT, and SPARSE_CHOLESKY's fallback), counted
+    /// in the same way.
     int num_full_kkt_linear_solves = 0;
 
     /// Wall time of the whole solve.
