@@ -222,12 +222,14 @@ class PdalMinimizer {
   // The binding set: coordinates at a bound that the merit's gradient
   // pushes out of the box. They are fixed (dx = 0) in the Newton step.
   void ComputeBindingSet();
-  // Writes H with the binding coordinates' rows and columns replaced by
-  // those of the identity into the evaluator's H (whose unmasked values
-  // are `hessian`, plus `regularization` on the diagonal), and J with their
-  // columns zeroed into masked_jacobian_.
-  void MaskBindingCoordinates(const Evaluator::SparseMatrix& hessian,
-                              double regularization);
+  // Replaces the binding coordinates' rows and columns of the evaluator's
+  // H by those of the identity, and writes J with their columns zeroed into
+  // masked_jacobian_.
+  void MaskBindingCoordinates();
+  // Puts the unmasked H (`hessian`, plus `regularization` on the diagonal)
+  // back into the evaluator and masks it for the current binding set.
+  void RemaskBindingCoordinates(const Evaluator::SparseMatrix& hessian,
+                                double regularization);
   // After a solve with the binding set fixed: fixes the coordinates at a
   // bound that dx would carry out of the box and, when `release`, frees the
   // fixed ones where the step's predicted Lagrangian gradient
@@ -248,6 +250,19 @@ class PdalMinimizer {
   bool AtUpper(const BoundProjection::Coordinate& k) const {
     return x_[k.ambient] >= k.upper;
   }
+  // True if moving coordinate k along `direction` leaves the box at the
+  // bound it is on. A gradient g pushes out where −g does.
+  bool PointsOut(const BoundProjection::Coordinate& k,
+                 double direction) const {
+    return (AtLower(k) && direction < 0.0) || (AtUpper(k) && direction > 0.0);
+  }
+  // Zeroes the components of `direction` that leave the box: what the
+  // projection onto the box holds at small steps.
+  void HoldAtBounds(Vector* direction) const {
+    for (const BoundProjection::Coordinate& k : bounds_.coordinates()) {
+      if (PointsOut(k, (*direction)[k.tangent])) (*direction)[k.tangent] = 0.0;
+    }
+  }
   // The merit's x-gradient at the iterate.
   Vector MeritGradient() const;
   // JᵀΠ_N(c), the gradient of ½‖Π_N(c)‖², without the components hard
@@ -256,10 +271,7 @@ class PdalMinimizer {
     Vector gradient = evaluator_->jacobian().transpose() * normal;
     if (hard_bounds_) {
       for (const BoundProjection::Coordinate& k : bounds_.coordinates()) {
-        const double g = gradient[k.tangent];
-        if ((AtLower(k) && g > 0.0) || (AtUpper(k) && g < 0.0)) {
-          gradient[k.tangent] = 0.0;
-        }
+        if (PointsOut(k, -gradient[k.tangent])) gradient[k.tangent] = 0.0;
       }
     }
     return gradient;
@@ -268,10 +280,7 @@ class PdalMinimizer {
   bool PushesOutOfBox(const Vector& dx) const {
     if (!hard_bounds_) return false;
     for (const BoundProjection::Coordinate& k : bounds_.coordinates()) {
-      if ((AtLower(k) && dx[k.tangent] < 0.0) ||
-          (AtUpper(k) && dx[k.tangent] > 0.0)) {
-        return true;
-      }
+      if (PointsOut(k, dx[k.tangent])) return true;
     }
     return false;
   }
@@ -285,8 +294,11 @@ class PdalMinimizer {
   // dλ = λ⁺ − λ. Rare (TP 97 met it and, without this, cycled through nine
   // points for 3000 iterations), but the line search needs descent.
   void EnsureProjectedDescent(Vector* dx, Vector* dlambda) const;
-  // Solves the Newton system once, with the binding coordinates fixed.
-  bool SolveForBindingSet(KktSolver* kkt, Vector* dx, Vector* dlambda,
+  // Solves the Newton system with right-hand sides r_x, r_λ (from
+  // NewtonResiduals at the iterate) once, with the binding coordinates
+  // fixed.
+  bool SolveForBindingSet(KktSolver* kkt, const Vector& r_x,
+                          const Vector& r_lambda, Vector* dx, Vector* dlambda,
                           KktSolveStats* stats, double* extra_regularization);
 
   // BCL outer updates while the subproblem is solved to ω. False (after
@@ -549,10 +561,15 @@ bool PdalMinimizer::ComputeNewtonStep(KktSolver* kkt, Vector* dx,
       h->valuePtr()[index] += options_.rho;
     }
   }
+  // The same right-hand sides serve every solve of this step; r_x is also
+  // the Lagrangian gradient the re-solves below predict from.
+  Vector r_x, r_lambda;
+  NewtonResiduals(active_, lambda_plus_, Vector::Zero(m_), &r_x, &r_lambda);
   KktSolveStats stats;
   double extra_regularization = 0.0;
   if (!hard_bounds_) {
-    if (!SolveForBindingSet(kkt, dx, dlambda, &stats, &extra_regularization)) {
+    if (!SolveForBindingSet(kkt, r_x, r_lambda, dx, dlambda, &stats,
+                            &extra_regularization)) {
       return false;
     }
     step->regularization = stats.regularization + extra_regularization;
@@ -560,8 +577,9 @@ bool PdalMinimizer::ComputeNewtonStep(KktSolver* kkt, Vector* dx,
   }
   ComputeBindingSet();
   const Evaluator::SparseMatrix unmasked_hessian = evaluator_->hessian();
-  MaskBindingCoordinates(unmasked_hessian, 0.0);
-  if (!SolveForBindingSet(kkt, dx, dlambda, &stats, &extra_regularization)) {
+  MaskBindingCoordinates();
+  if (!SolveForBindingSet(kkt, r_x, r_lambda, dx, dlambda, &stats,
+                          &extra_regularization)) {
     return false;
   }
   // The binding set read off the gradient misses what the step itself
@@ -578,16 +596,13 @@ bool PdalMinimizer::ComputeNewtonStep(KktSolver* kkt, Vector* dx,
   const Vector first_dlambda = *dlambda;
   const std::vector<int> first_binding = binding_;
   const double first_extra_regularization = extra_regularization;
-  Vector lagrangian_gradient, unused_r_lambda;
-  NewtonResiduals(active_, lambda_plus_, Vector::Zero(m_),
-                  &lagrangian_gradient, &unused_r_lambda);
   bool resolved = false;
   for (int resolve = 0; resolve < kMaxBindingResolves; ++resolve) {
     Vector predicted;
     const bool release = projector_.dense_blocks().empty() &&
                          stats.regularization + extra_regularization == 0.0;
     if (release) {
-      predicted = lagrangian_gradient;
+      predicted = r_x;
       predicted.noalias() +=
           unmasked_hessian.selfadjointView<Eigen::Lower>() * *dx;
       if (m_ > 0) {
@@ -600,8 +615,9 @@ bool PdalMinimizer::ComputeNewtonStep(KktSolver* kkt, Vector* dx,
       }
     }
     if (!UpdateBindingSetFromStep(*dx, release ? &predicted : nullptr)) break;
-    MaskBindingCoordinates(unmasked_hessian, extra_regularization);
-    if (!SolveForBindingSet(kkt, dx, dlambda, &stats, &extra_regularization)) {
+    RemaskBindingCoordinates(unmasked_hessian, extra_regularization);
+    if (!SolveForBindingSet(kkt, r_x, r_lambda, dx, dlambda, &stats,
+                            &extra_regularization)) {
       return false;
     }
     resolved = true;
@@ -613,13 +629,14 @@ bool PdalMinimizer::ComputeNewtonStep(KktSolver* kkt, Vector* dx,
     *dlambda = first_dlambda;
     binding_ = first_binding;
     extra_regularization = first_extra_regularization;
-    MaskBindingCoordinates(unmasked_hessian, extra_regularization);
+    RemaskBindingCoordinates(unmasked_hessian, extra_regularization);
   }
   step->regularization = stats.regularization + extra_regularization;
   return true;
 }
 
-bool PdalMinimizer::SolveForBindingSet(KktSolver* kkt, Vector* dx,
+bool PdalMinimizer::SolveForBindingSet(KktSolver* kkt, const Vector& r_x,
+                                       const Vector& r_lambda, Vector* dx,
                                        Vector* dlambda, KktSolveStats* stats,
                                        double* extra_regularization) {
   // A block with a dense Π_N Jacobian P = S² enters with rows S J (see
@@ -636,11 +653,11 @@ bool PdalMinimizer::SolveForBindingSet(KktSolver* kkt, Vector* dx,
     }
     jacobian = &scaled_jacobian_;
   }
-  Vector r_x, r_lambda;
-  NewtonResiduals(active_, lambda_plus_, Vector::Zero(m_), &r_x, &r_lambda);
-  ZeroBindingRows(&r_x);
+  Vector fixed_r_x = r_x;
+  ZeroBindingRows(&fixed_r_x);
   std::string failure;
-  if (!SolveWithStepLimit(kkt, *jacobian, active_, r_x, r_lambda, dx, dlambda,
+  if (!SolveWithStepLimit(kkt, *jacobian, active_, fixed_r_x, r_lambda, dx,
+                          dlambda,
                           stats, extra_regularization, &failure)) {
     Terminate(TerminationType::FAILURE, failure);
     return false;
@@ -664,12 +681,7 @@ void PdalMinimizer::EnsureProjectedDescent(Vector* dx, Vector* dlambda) const {
     return;
   }
   *dx = -MeritGradient();
-  for (const BoundProjection::Coordinate& k : bounds_.coordinates()) {
-    if ((AtLower(k) && (*dx)[k.tangent] < 0.0) ||
-        (AtUpper(k) && (*dx)[k.tangent] > 0.0)) {
-      (*dx)[k.tangent] = 0.0;
-    }
-  }
+  HoldAtBounds(dx);
   *dlambda = lambda_plus_ - lambda_;
 }
 
@@ -679,9 +691,7 @@ void PdalMinimizer::ComputeBindingSet() {
   binding_changes_.assign(coordinates.size(), 0);
   const Vector g = MeritGradient();
   for (int index = 0; index < static_cast<int>(coordinates.size()); ++index) {
-    const BoundProjection::Coordinate& k = coordinates[index];
-    if ((AtLower(k) && g[k.tangent] > 0.0) ||
-        (AtUpper(k) && g[k.tangent] < 0.0)) {
+    if (PointsOut(coordinates[index], -g[coordinates[index].tangent])) {
       binding_.push_back(index);
     }
   }
@@ -716,7 +726,7 @@ bool PdalMinimizer::UpdateBindingSetFromStep(const Vector& dx,
   return changed;
 }
 
-void PdalMinimizer::MaskBindingCoordinates(
+void PdalMinimizer::RemaskBindingCoordinates(
     const Evaluator::SparseMatrix& hessian, double regularization) {
   Evaluator::SparseMatrix* h = evaluator_->mutable_hessian();
   *h = hessian;
@@ -725,7 +735,12 @@ void PdalMinimizer::MaskBindingCoordinates(
       h->valuePtr()[index] += regularization;
     }
   }
+  MaskBindingCoordinates();
+}
+
+void PdalMinimizer::MaskBindingCoordinates() {
   if (binding_.empty()) return;
+  Evaluator::SparseMatrix* h = evaluator_->mutable_hessian();
   std::vector<bool> fixed(n_, false);
   for (int index : binding_) fixed[bounds_.coordinates()[index].tangent] = true;
   for (int col = 0; col < h->outerSize(); ++col) {
@@ -753,10 +768,7 @@ void PdalMinimizer::FillBoundMultipliers(Vector* lambda) const {
   Vector g = evaluator_->gradient();
   g.noalias() += evaluator_->jacobian().transpose() * *lambda;
   for (const BoundProjection::Coordinate& k : bounds_.coordinates()) {
-    const double gradient = g[k.tangent];
-    if ((AtLower(k) && gradient > 0.0) || (AtUpper(k) && gradient < 0.0)) {
-      (*lambda)[k.row] = -gradient;
-    }
+    if (PointsOut(k, -g[k.tangent])) (*lambda)[k.row] = -g[k.tangent];
   }
 }
 
@@ -935,12 +947,7 @@ double PdalMinimizer::MeritDirectionalDerivative(const Vector& dx,
 double PdalMinimizer::ProjectedDirectionalDerivative(
     const Vector& dx, const Vector& dlambda) const {
   Vector moved = dx;
-  for (const BoundProjection::Coordinate& k : bounds_.coordinates()) {
-    if ((AtLower(k) && dx[k.tangent] < 0.0) ||
-        (AtUpper(k) && dx[k.tangent] > 0.0)) {
-      moved[k.tangent] = 0.0;
-    }
-  }
+  HoldAtBounds(&moved);
   return MeritDirectionalDerivative(moved, dlambda);
 }
 
