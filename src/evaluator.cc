@@ -192,6 +192,23 @@ Evaluator::Evaluator(const Program& program, const EvaluatorOptions& options)
 
 Evaluator::~Evaluator() = default;
 
+void Evaluator::ScaleRows(const double* scales, const FunctionBlock& block,
+                          bool derivatives, const BlockState& state) {
+  const int rows = block.num_rows;
+  double* values = values_.data() + state.values_offset;
+  for (int k = 0; k < rows; ++k) values[k] *= scales[k];
+  if (!derivatives) return;
+  const int* jacobian_offsets =
+      parameter_jacobian_offsets_.data() + state.parameters_begin;
+  for (size_t p = 0; p < block.parameters.size(); ++p) {
+    const int v = block.parameters[p].variable;
+    if (v < 0) continue;
+    MatrixRef tangent(jacobians_.data() + jacobian_offsets[p], rows,
+                      program_.variables[v].tangent_size);
+    for (int k = 0; k < rows; ++k) tangent.row(k) *= scales[k];
+  }
+}
+
 bool Evaluator::EvaluateBlock(int index, const double* x, bool derivatives,
                               const Vector* multipliers, Scratch* scratch) {
   const FunctionBlock& block = *blocks_[index];
@@ -337,9 +354,16 @@ bool Evaluator::EvaluateBlock(int index, const double* x, bool derivatives,
   } else if (block.kind == FunctionKind::kObjectiveTerm) {
     state.cost = values[0];
     if (state.use_second_order) weights[0] = 1.0;
-  } else if (state.use_second_order && derivatives) {
-    for (int k = 0; k < rows; ++k) {
-      weights[k] = (*multipliers)[block.row_offset + k];
+  } else {
+    const double* scales = constraint_scales_.size() == 0
+                               ? nullptr
+                               : constraint_scales_.data() + block.row_offset;
+    if (scales != nullptr) ScaleRows(scales, block, derivatives, state);
+    if (state.use_second_order && derivatives) {
+      for (int k = 0; k < rows; ++k) {
+        weights[k] = (*multipliers)[block.row_offset + k];
+        if (scales != nullptr) weights[k] *= scales[k];
+      }
     }
   }
 

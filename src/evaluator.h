@@ -70,6 +70,15 @@ class Evaluator {
   void set_objective_scale(double scale) { objective_scale_ = scale; }
   double objective_scale() const { return objective_scale_; }
 
+  // From the next evaluation on, constraint row i is multiplied by
+  // scales[i] > 0 (values, Jacobian rows, and the weight of its second-order
+  // term), so that the multipliers given to EvaluateDerivatives are those of
+  // the scaled rows. Bound rows must keep scale 1. Empty: no scaling.
+  void set_constraint_scales(const Vector& scales) {
+    constraint_scales_ = scales;
+  }
+  const Vector& constraint_scales() const { return constraint_scales_; }
+
  private:
   struct BlockState;
   struct Pair;
@@ -79,6 +88,9 @@ class Evaluator {
   bool EvaluateBlock(int index, const double* x, bool derivatives,
                      const Vector* multipliers, Scratch* scratch);
   void Assemble(bool derivatives);
+  // Multiplies the block's values and tangent Jacobian rows by `scales`.
+  void ScaleRows(const double* scales, const FunctionBlock& block,
+                 bool derivatives, const BlockState& state);
   const double* plus_jacobian(int variable) const {
     return plus_jacobians_.data() + plus_jacobian_offsets_[variable];
   }
@@ -124,6 +136,7 @@ class Evaluator {
   SparseMatrix hessian_;
   double time_in_seconds_ = 0.0;
   double objective_scale_ = 1.0;
+  Vector constraint_scales_;
 };
 
 }  // namespace proxnlp::internal

@@ -132,17 +132,77 @@ class PdalMinimizer {
     return Evaluate(error);
   }
 
-  // Without the proximal term: these are the original problem's residuals.
+  // Gradient-based constraint scaling, as IPOPT's: rows of scalable sets
+  // (ConstraintSet::IsInvariantUnderRowScaling) whose gradient at x₀
+  // exceeds constraint_scaling_max_gradient are multiplied by
+  // d_i = max_gradient/‖∇c_i(x₀)‖∞, and their multipliers divided by d_i.
+  // A row thousands of times steeper than its neighbours otherwise takes
+  // the whole penalty, and the line search crawls along its curvature
+  // (TP 109).
+  bool ScaleConstraints(std::string* error) {
+    const double max_gradient = options_.constraint_scaling_max_gradient;
+    if (max_gradient <= 0.0 || m_ == 0) return true;
+    Vector row_gradient = Vector::Zero(m_);
+    const Evaluator::SparseMatrix& jacobian = evaluator_->jacobian();
+    for (int col = 0; col < jacobian.outerSize(); ++col) {
+      for (Evaluator::SparseMatrix::InnerIterator it(jacobian, col); it;
+           ++it) {
+        row_gradient[it.row()] =
+            std::max(row_gradient[it.row()], std::abs(it.value()));
+      }
+    }
+    Vector scales = Vector::Ones(m_);
+    int num_scaled = 0;
+    for (const FunctionBlock& block : program_.constraint_blocks) {
+      if (block.kind != FunctionKind::kConstraint ||
+          !block.set->IsInvariantUnderRowScaling()) {
+        continue;
+      }
+      for (int k = 0; k < block.num_rows; ++k) {
+        const double gradient = row_gradient[block.row_offset + k];
+        if (gradient > max_gradient && std::isfinite(gradient)) {
+          scales[block.row_offset + k] = max_gradient / gradient;
+          ++num_scaled;
+        }
+      }
+    }
+    if (num_scaled == 0) return true;
+    evaluator_->set_constraint_scales(scales);
+    constraint_scales_ = scales;
+    summary_->num_scaled_constraints = num_scaled;
+    summary_->min_constraint_scale = scales.minCoeff();
+    lambda_ = lambda_.cwiseQuotient(scales);
+    lambda_e_ = lambda_e_.cwiseQuotient(scales);
+    return Evaluate(error);
+  }
+
+  // c (scaled rows) in the user's units, and the user's multipliers of the
+  // minimizer's λ.
+  Vector UserConstraints(const Vector& c) const {
+    return constraint_scales_.size() == 0 ? c
+                                          : c.cwiseQuotient(constraint_scales_);
+  }
+  Vector UserMultipliers(const Vector& lambda) const {
+    const Vector unscaled = lambda / evaluator_->objective_scale();
+    return constraint_scales_.size() == 0
+               ? unscaled
+               : unscaled.cwiseProduct(constraint_scales_);
+  }
+
+  // Without the proximal term: these are the original problem's residuals,
+  // in the user's units.
   KktResiduals ComputeKktResiduals(const Vector& c,
                                    const Vector& lambda) const {
     Vector g = evaluator_->gradient();
     if (m_ > 0) g.noalias() += evaluator_->jacobian().transpose() * lambda;
-    // In the user's units: under objective scaling g is s(∇F + Jᵀλ/s).
+    // Under objective scaling g is s(∇F + Jᵀλ/s); constraint scaling
+    // leaves Jᵀλ unchanged.
     const double scale = evaluator_->objective_scale();
     // c = prox_h(c + λ) ⟺ λ ∈ ∂h(c); for an indicator, prox_h = Π_C.
+    const Vector user_c = UserConstraints(c);
     Vector projected;
-    projector_.Prox(c + lambda / scale, 1.0, &projected);
-    return {InfNorm(g) / scale, InfNorm(c - projected)};
+    projector_.Prox(user_c + UserMultipliers(lambda), 1.0, &projected);
+    return {InfNorm(g) / scale, InfNorm(user_c - projected)};
   }
 
   // x ⊖ x_e, scaled by ρ: the gradient of the proximal term (zero without).
@@ -414,6 +474,8 @@ class PdalMinimizer {
   // for the nonmonotone line search.
   std::deque<double> recent_merits_;
   InfeasibilityDetector infeasibility_;
+  // Row scales d of ScaleConstraints (empty: none).
+  Vector constraint_scales_;
 };
 
 IterationSummary PdalMinimizer::RecordIteration(
@@ -1097,7 +1159,7 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
               "Evaluation at the initial point failed: " + error);
     return;
   }
-  if (!ScaleObjective(&error)) {
+  if (!ScaleObjective(&error) || !ScaleConstraints(&error)) {
     Terminate(TerminationType::FAILURE,
               "Evaluation at the initial point failed: " + error);
     return;
@@ -1115,6 +1177,9 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
     // A copy: line-search trials overwrite the evaluator's values.
     const Vector c = evaluator_->constraints();
     const double violation = projector_.Violation(c);
+    const double user_violation = constraint_scales_.size() == 0
+                                      ? violation
+                                      : projector_.Violation(UserConstraints(c));
     // Two multiplier estimates certify optimality: λ⁺ = Π_N(c + μλ_e)/μ and
     // the dual iterate λ. λ⁺ is exact in the limit but carries the rounding
     // error of c amplified by 1/μ, which dominates once μ is tiny; λ is
@@ -1141,12 +1206,12 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
     }
     const double now = Now();
     const IterationSummary row =
-        RecordIteration(iteration, outer_iterations, c, violation,
+        RecordIteration(iteration, outer_iterations, c, user_violation,
                         kkt_residuals, step, now, &previous_iteration_end);
     result->x = x_;
-    result->multipliers = *certificate / evaluator_->objective_scale();
+    result->multipliers = UserMultipliers(*certificate);
 
-    if (violation <= options_.primal_tolerance &&
+    if (user_violation <= options_.primal_tolerance &&
         kkt_residuals.complementarity <= options_.primal_tolerance &&
         kkt_residuals.dual <= options_.dual_tolerance) {
       Converge("Primal and dual infeasibility below tolerance.", row);

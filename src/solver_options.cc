@@ -119,6 +119,10 @@ bool Solver::Options::IsValid(std::string* error) const {
                     objective_scaling_max_gradient);
   check.Finite("objective_scaling_max_gradient",
                objective_scaling_max_gradient);
+  check.NonNegative("constraint_scaling_max_gradient",
+                    constraint_scaling_max_gradient);
+  check.Finite("constraint_scaling_max_gradient",
+               constraint_scaling_max_gradient);
 
   // Newton step.
   check.Require(IsKnown(hessian_approximation),

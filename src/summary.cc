@@ -149,6 +149,11 @@ std::string Solver::Summary::FullReport() const {
     if (objective_scale != 1.0) {
       Row(&report, "Objective scale", Scientific(objective_scale));
     }
+    if (num_scaled_constraints > 0) {
+      Row(&report, "Scaled constraint outputs",
+          Int(num_scaled_constraints) + " (smallest scale " +
+              Scientific(min_constraint_scale) + ")");
+    }
     report += "\n";
 
     report += "Iterations:\n";

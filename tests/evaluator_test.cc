@@ -658,6 +658,56 @@ TEST(ExactHessian, ClosedFormOfTermAndWeightedConstraints) {
   EXPECT_EQ(MatrixXd(gauss_newton.hessian()), MatrixXd::Zero(6, 6));
 }
 
+TEST(ConstraintScales, ScaleRowsAndTheirSecondOrderWeights) {
+  // Scaled rows d_i c_i with multipliers λ_i are the original rows with
+  // multipliers d_i λ_i: same Lagrangian, so the same Hessian.
+  double y[3] = {0.6, -0.4, 1.1};
+  double q[4] = {0.2, 0.5, -0.3, 0.7};
+  Normalize(q);
+  Problem problem;
+  problem.AddObjectiveTerm(
+      new AutoDiffFunction<ExactTerm, 1, 3, 4>(new ExactTerm), {y, q});
+  problem.AddEqualityConstraintBlock(
+      new AutoDiffFunction<ExactConstraint, 2, 3, 4>(new ExactConstraint),
+      {y, q});
+  problem.objective()->SetManifold(q, new ceres::EigenQuaternionManifold);
+  Program program;
+  std::string error;
+  ASSERT_TRUE(BuildProgram(&problem, &program, &error)) << error;
+  std::vector<double> x(7);
+  GatherState(program, x.data());
+  VectorXd scales(2);
+  scales << 0.25, 3.0;
+  VectorXd multipliers(2);
+  multipliers << 0.7, -1.3;
+
+  EvaluatorOptions options;
+  options.hessian_approximation = HessianApproximation::EXACT;
+  Evaluator plain(program, options);
+  ASSERT_TRUE(plain.EvaluateDerivatives(
+      x.data(), multipliers.cwiseProduct(scales), &error))
+      << error;
+  Evaluator scaled(program, options);
+  scaled.set_constraint_scales(scales);
+  ASSERT_TRUE(scaled.EvaluateDerivatives(x.data(), multipliers, &error))
+      << error;
+
+  EXPECT_TRUE(scaled.constraints().isApprox(
+      plain.constraints().cwiseProduct(scales), 1e-15));
+  EXPECT_TRUE(Near(MatrixXd(scaled.jacobian()),
+                   scales.asDiagonal() * MatrixXd(plain.jacobian()), 1e-15));
+  EXPECT_TRUE(Near(SymmetricFromLower(scaled.hessian()),
+                   SymmetricFromLower(plain.hessian()), 1e-13));
+  EXPECT_EQ(scaled.gradient(), plain.gradient());
+  EXPECT_EQ(scaled.cost(), plain.cost());
+
+  // The values-only path (line search) scales the rows too.
+  double cost = 0.0;
+  VectorXd values;
+  ASSERT_TRUE(scaled.EvaluateValues(x.data(), &cost, &values, &error));
+  EXPECT_TRUE(values.isApprox(plain.constraints().cwiseProduct(scales), 1e-15));
+}
+
 TEST_F(ExactTest, GradientAndConstraintJacobianMatchDifferencesAlongPlus) {
   Evaluator evaluator(program_, EvaluatorOptions());
   std::string error;

@@ -94,11 +94,14 @@ HS_SUBSET_TEST(100, Inequalities)
 HS_SUBSET_TEST(104, InequalitiesPowers)
 HS_SUBSET_TEST(113, Inequalities)
 // Equalities and inequalities (and bounds); TP 73 with a square root, TP 74
-// with sines and cosines.
+// and 109 with sines and cosines.
 HS_SUBSET_TEST(14, Mixed)
 HS_SUBSET_TEST(71, Mixed)
 HS_SUBSET_TEST(73, Mixed)
 HS_SUBSET_TEST(74, MixedTrigonometric)
+// Rows with gradients up to 10⁴ at x₀ next to rows of 1: solved only with
+// the constraint scaling (Solver::Options::constraint_scaling_max_gradient).
+HS_SUBSET_TEST(109, MixedBadlyScaled)
 
 #undef HS_SUBSET_TEST
 

@@ -673,6 +673,68 @@ TEST(SolverTest, ObjectiveScalingKeepsTheUsersUnits) {
   }
 }
 
+// (x − 2)² + (y − 1)² with 1000 (x + y − 1) = 0 and 1000 x − 2000 ≤ 0
+// (inactive): x* = (1, 0), and ∇F(x*) = (−2, −2) = −1000 λ (1, 1) gives
+// the user's multiplier λ* = 0.002 of the equality, 0 of the inequality.
+struct DistanceToTwoOne {
+  template <typename T>
+  bool operator()(const T* x, T* f) const {
+    f[0] = (x[0] - 2.0) * (x[0] - 2.0) + (x[1] - 1.0) * (x[1] - 1.0);
+    return true;
+  }
+};
+struct SteepLine {
+  template <typename T>
+  bool operator()(const T* x, T* c) const {
+    c[0] = 1000.0 * (x[0] + x[1] - 1.0);
+    return true;
+  }
+};
+struct SteepHalfPlane {
+  template <typename T>
+  bool operator()(const T* x, T* c) const {
+    c[0] = 1000.0 * x[0] - 2000.0;
+    return true;
+  }
+};
+
+TEST(SolverTest, ConstraintScalingKeepsTheUsersUnits) {
+  for (double max_gradient : {0.0, 100.0}) {
+    double x[2] = {0.0, 0.0};
+    Problem problem;
+    problem.AddObjectiveTerm(
+        new AutoDiffFunction<DistanceToTwoOne, 1, 2>(new DistanceToTwoOne), x);
+    const ConstraintBlockId line = problem.AddEqualityConstraintBlock(
+        new AutoDiffFunction<SteepLine, 1, 2>(new SteepLine), x);
+    const ConstraintBlockId half_plane = problem.AddInequalityConstraintBlock(
+        new AutoDiffFunction<SteepHalfPlane, 1, 2>(new SteepHalfPlane), x);
+    Solver::Options options = TightOptions();
+    options.constraint_scaling_max_gradient = max_gradient;
+    Solver::Summary summary;
+    Solve(options, &problem, &summary);
+    ASSERT_EQ(summary.termination_type, TerminationType::CONVERGENCE)
+        << max_gradient << "\n"
+        << summary.FullReport();
+    // Both rows have gradient 1000 at x₀: scaled by 100/1000 when enabled.
+    EXPECT_EQ(summary.num_scaled_constraints, max_gradient > 0.0 ? 2 : 0);
+    EXPECT_NEAR(summary.min_constraint_scale, max_gradient > 0.0 ? 0.1 : 1.0,
+                1e-15);
+    EXPECT_NEAR(x[0], 1.0, 1e-8);
+    EXPECT_NEAR(x[1], 0.0, 1e-8);
+    EXPECT_NEAR(problem.GetMultipliers(line)[0], 0.002, 1e-10);
+    EXPECT_NEAR(problem.GetMultipliers(half_plane)[0], 0.0, 1e-12);
+    // The user's violation 1000·|x + y − 1|, not the scaled one.
+    EXPECT_LE(summary.primal_infeasibility, options.primal_tolerance);
+    EXPECT_NEAR(summary.primal_infeasibility,
+                1000.0 * std::abs(x[0] + x[1] - 1.0), 1e-12);
+    EXPECT_LE(summary.dual_infeasibility, options.dual_tolerance);
+    if (max_gradient > 0.0) {
+      EXPECT_THAT(summary.FullReport(),
+                  HasSubstr("Scaled constraint outputs"));
+    }
+  }
+}
+
 // --- Poses with quaternion blocks and equality constraints -------------------
 
 // Relative-pose error between poses a and b (positions p, unit quaternions q

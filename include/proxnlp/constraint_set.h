@@ -40,6 +40,12 @@ class ConstraintSet {
   /// True if C = {0}: every output is always active and has no sign condition.
   virtual bool IsEquality() const { return false; }
 
+  /// True if D·z ∈ C ⟺ z ∈ C for every positive diagonal D (the zero set,
+  /// an orthant): the solver may then rescale the block's outputs one by one
+  /// (Solver::Options::constraint_scaling_max_gradient) without changing the
+  /// problem. False (the default) keeps the block's outputs as they are.
+  virtual bool IsInvariantUnderRowScaling() const { return false; }
+
   /// projection = Π_C(z), for z and projection of length `size`. May alias.
   /// For a penalty: the projection on the domain of h (see below).
   virtual void Project(const double* z, int size, double* projection) const = 0;
@@ -104,6 +110,7 @@ class EqualitySet final : public ConstraintSet {
  public:
   std::string Name() const override { return "EqualitySet"; }
   bool IsEquality() const override { return true; }
+  bool IsInvariantUnderRowScaling() const override { return true; }
   void Project(const double* z, int size, double* projection) const override;
   void ProjectOnNormalCone(const double* z, int size,
                            double* normal) const override;
@@ -114,6 +121,7 @@ class EqualitySet final : public ConstraintSet {
 class NegativeOrthantSet final : public ConstraintSet {
  public:
   std::string Name() const override { return "NegativeOrthantSet"; }
+  bool IsInvariantUnderRowScaling() const override { return true; }
   void Project(const double* z, int size, double* projection) const override;
   void ComputeActiveSet(const double* z, int size, bool* active) const override;
 };

@@ -52,6 +52,16 @@ struct Solver {
     /// double-pendulum swing-up needs 598 iterations instead of 414, since
     /// a smaller objective against the same μ makes the penalty stiffer.
     double objective_scaling_max_gradient = 0.0;
+    /// Constraint scaling, as IPOPT's gradient-based scaling: each output i
+    /// of a constraint block whose set IsInvariantUnderRowScaling (equality
+    /// and inequality blocks) with ‖∇c_i(x₀)‖∞ above this is multiplied by
+    /// d_i = constraint_scaling_max_gradient / ‖∇c_i(x₀)‖∞ inside the
+    /// solver, so that one steep row does not dominate the penalty. The
+    /// problem is unchanged; violations, multipliers and primal_tolerance
+    /// stay in the user's units. 0 disables it. Measured (docs/benchmarks.md,
+    /// "Tuning"): at 100, IPOPT's value, the Hock–Schittkowski set solves
+    /// two problems more (TP 98, 109) in fewer iterations.
+    double constraint_scaling_max_gradient = 100.0;
 
     // --- Newton step -------------------------------------------------------
 
@@ -203,6 +213,11 @@ struct Solver {
     /// The objective scale s the solver worked with (1 when unscaled; see
     /// Options::objective_scaling_max_gradient).
     double objective_scale = 1.0;
+    /// Constraint outputs the solver rescaled (see
+    /// Options::constraint_scaling_max_gradient).
+    int num_scaled_constraints = 0;
+    /// The smallest scale d_i applied to a constraint output (1 when none).
+    double min_constraint_scale = 1.0;
 
     /// Newton iterations, over all outer iterations.
     int num_iterations = 0;
