@@ -562,7 +562,27 @@ bool PdalMinimizer::UpdateOuterLoop(const Vector& c, double violation,
     Vector plus_estimate = lambda_plus_;
     FillBoundMultipliers(&plus_estimate);
     if (!stalled && InfNorm(LagrangianGradient(plus_estimate)) > omega_) {
-      return true;
+      // λ⁺ certifies the subproblem only once the dual iterate has caught
+      // up with it. Near a solution the dual iterate λ of the Newton steps
+      // is the sharper estimate (it is SQP's multiplier as μ → 0): when it
+      // meets ω, take it for λ_e, and the next steps are SQP-like steps on
+      // the original problem. Not in a first subproblem still far from
+      // feasible (the swing-up: 129 → 641 iterations), and not at μ_min,
+      // where only λ⁺'s correction c/μ still moves the violation (TP 26
+      // and 46 stalled at 10⁻⁷). Only for indicator sets with diagonal
+      // Π_N: on a penalty's rows or a cone's, λ need not lie in the set's
+      // normal cone (the lasso and friction-cone tests then stall). HS
+      // set: median iteration ratio 1.13 → 1.04, HS71 11 → 9
+      // (docs/benchmarks.md, "Tuning").
+      if (update > 0 || !(mu_ > options_.mu_min) ||
+          projector_.has_penalties() || !projector_.dense_blocks().empty() ||
+          !(*outer_iterations > 0 || violation <= mu_)) {
+        return true;
+      }
+      Vector iterate_estimate = lambda_;
+      FillBoundMultipliers(&iterate_estimate);
+      if (InfNorm(LagrangianGradient(iterate_estimate)) > omega_) return true;
+      lambda_plus_ = lambda_;
     }
     ++*outer_iterations;
     Vector projected_shift;

@@ -105,5 +105,16 @@ HS_SUBSET_TEST(109, MixedBadlyScaled)
 
 #undef HS_SUBSET_TEST
 
+// Issue 3's goal for HS71 with the benchmark's settings: at most 10
+// iterations (IPOPT needs 8; 9 today).
+TEST(HsSubset, Tp71InAtMostTenIterations) {
+  using P = FindProblem<71, AllProblems>::type;
+  TimingOptions once;
+  once.min_solves = once.max_solves = 1;
+  const SolveRecord r = SolveWithProxnlp<P>(BenchmarkProxnlpOptions(), once);
+  EXPECT_TRUE(r.converged) << r.status;
+  EXPECT_LE(r.iterations, 10);
+}
+
 }  // namespace
 }  // namespace proxnlp_hs
