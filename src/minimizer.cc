@@ -571,10 +571,12 @@ bool PdalMinimizer::UpdateOuterLoop(const Vector& c, double violation,
       // where only λ⁺'s correction c/μ still moves the violation (TP 26
       // and 46 stalled at 10⁻⁷). Only for indicator sets with diagonal
       // Π_N: on a penalty's rows or a cone's, λ need not lie in the set's
-      // normal cone (the lasso and friction-cone tests then stall). HS
-      // set: median iteration ratio 1.13 → 1.04, HS71 11 → 9
+      // normal cone (the lasso and friction-cone tests then stall). Not
+      // with the proximal term either, whose centre x_e then moves with
+      // every such update (humanoid_pose --rho=1e-2: 55 → 158 iterations).
+      // HS set: median iteration ratio 1.13 → 1.04, HS71 11 → 9
       // (docs/benchmarks.md, "Tuning").
-      if (update > 0 || !(mu_ > options_.mu_min) ||
+      if (update > 0 || !(mu_ > options_.mu_min) || options_.rho > 0.0 ||
           projector_.has_penalties() || !projector_.dense_blocks().empty() ||
           !(*outer_iterations > 0 || violation <= mu_)) {
         return true;
