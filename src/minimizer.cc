@@ -625,7 +625,8 @@ bool PdalMinimizer::UpdateOuterLoop(const Vector& c, double violation,
         Terminate(TerminationType::INFEASIBLE,
                   "Converged to a stationary point of the constraint "
                   "violation that is not feasible (violation " +
-                      std::to_string(violation) + ").");
+                      std::to_string(projector_.Violation(UserConstraints(c))) +
+                      ").");
         return false;
       }
       return true;
@@ -1260,8 +1261,8 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
     if (m_ > 0) {
       Vector normal;
       projector_.ProjectOnNormalCone(c, &normal);
-      if (infeasibility_.Update(mu_, violation, evaluator_->jacobian(), normal,
-                                ViolationGradient(normal))) {
+      if (infeasibility_.Update(mu_, user_violation, evaluator_->jacobian(),
+                                normal, ViolationGradient(normal))) {
         Terminate(TerminationType::INFEASIBLE, infeasibility_.message());
         break;
       }
