@@ -99,8 +99,9 @@ HS_SUBSET_TEST(14, Mixed)
 HS_SUBSET_TEST(71, Mixed)
 HS_SUBSET_TEST(73, Mixed)
 HS_SUBSET_TEST(74, MixedTrigonometric)
-// Rows with gradients up to 10⁴ at x₀ next to rows of 1: solved only with
-// the constraint scaling (Solver::Options::constraint_scaling_max_gradient).
+// Rows with gradients up to 10⁴ at x₀ next to rows of 1: before the
+// constraint scaling (Solver::Options::constraint_scaling_max_gradient) the
+// inertia correction broke down on it.
 HS_SUBSET_TEST(109, MixedBadlyScaled)
 
 #undef HS_SUBSET_TEST
