@@ -77,6 +77,7 @@ class Evaluator {
   void set_constraint_scales(const Vector& scales) {
     constraint_scales_ = scales;
   }
+  const Vector& constraint_scales() const { return constraint_scales_; }
 
  private:
   struct BlockState;

@@ -168,7 +168,6 @@ class PdalMinimizer {
     }
     if (num_scaled == 0) return true;
     evaluator_->set_constraint_scales(scales);
-    constraint_scales_ = scales;
     summary_->num_scaled_constraints = num_scaled;
     summary_->min_constraint_scale = scales.minCoeff();
     lambda_ = lambda_.cwiseQuotient(scales);
@@ -179,14 +178,13 @@ class PdalMinimizer {
   // c (scaled rows) in the user's units, and the user's multipliers of the
   // minimizer's λ.
   Vector UserConstraints(const Vector& c) const {
-    return constraint_scales_.size() == 0 ? c
-                                          : c.cwiseQuotient(constraint_scales_);
+    const Vector& scales = evaluator_->constraint_scales();
+    return scales.size() == 0 ? c : c.cwiseQuotient(scales);
   }
   Vector UserMultipliers(const Vector& lambda) const {
     const Vector unscaled = lambda / evaluator_->objective_scale();
-    return constraint_scales_.size() == 0
-               ? unscaled
-               : unscaled.cwiseProduct(constraint_scales_);
+    const Vector& scales = evaluator_->constraint_scales();
+    return scales.size() == 0 ? unscaled : unscaled.cwiseProduct(scales);
   }
 
   // Without the proximal term: these are the original problem's residuals,
@@ -474,8 +472,6 @@ class PdalMinimizer {
   // for the nonmonotone line search.
   std::deque<double> recent_merits_;
   InfeasibilityDetector infeasibility_;
-  // Row scales d of ScaleConstraints (empty: none).
-  Vector constraint_scales_;
 };
 
 IterationSummary PdalMinimizer::RecordIteration(
@@ -1200,7 +1196,7 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
     // A copy: line-search trials overwrite the evaluator's values.
     const Vector c = evaluator_->constraints();
     const double violation = projector_.Violation(c);
-    const double user_violation = constraint_scales_.size() == 0
+    const double user_violation = evaluator_->constraint_scales().size() == 0
                                       ? violation
                                       : projector_.Violation(UserConstraints(c));
     // Two multiplier estimates certify optimality: λ⁺ = Π_N(c + μλ_e)/μ and
