@@ -11,13 +11,15 @@ namespace proxnlp::internal {
 LineSearchResult ArmijoBacktracking(const LineSearchOptions& options,
                                     double phi0, double dphi0,
                                     double reference_value,
-                                    const std::function<double(double)>& phi) {
+                                    const std::function<double(double)>& phi,
+                                    const std::function<bool()>& bend) {
   LineSearchResult result;
   const double reference = std::max(phi0, reference_value);
   const double rounding_slack =
       10.0 * std::numeric_limits<double>::epsilon() * std::abs(phi0);
   double alpha = 1.0;
   double previous_alpha = -1.0, previous_phi = 0.0;
+  bool bent = false;
   for (;;) {
     ++result.num_evaluations;
     const double value = phi(alpha);
@@ -29,6 +31,12 @@ LineSearchResult ArmijoBacktracking(const LineSearchOptions& options,
       return result;
     }
     if (alpha <= options.min_step_size) return result;
+    if (finite && !bent && alpha == 1.0 && bend && bend()) {
+      // The same full step on the new path; the rejected value belongs to
+      // the old one and carries no model information.
+      bent = true;
+      continue;
+    }
     double interpolated = -1.0;
     if (finite) {
       interpolated =

@@ -34,10 +34,16 @@ struct LineSearchResult {
 // first finite trial. Below min_step_size the first finite trial is taken:
 // the merit is then flat to rounding along the direction. A reference value
 // above φ(0) makes the test nonmonotone (pass -∞ for the classic test).
-LineSearchResult ArmijoBacktracking(const LineSearchOptions& options,
-                                    double phi0, double dphi0,
-                                    double reference_value,
-                                    const std::function<double(double)>& phi);
+//
+// When the full step α = 1 is finite but fails the test and `bend` is
+// given, bend() may change the path φ follows, keeping φ(0) and φ'(0) (a
+// second-order correction); if it returns true, α = 1 is tried again on the
+// new path and the backtracking continues along it. bend is called at most
+// once.
+LineSearchResult ArmijoBacktracking(
+    const LineSearchOptions& options, double phi0, double dphi0,
+    double reference_value, const std::function<double(double)>& phi,
+    const std::function<bool()>& bend = nullptr);
 
 }  // namespace proxnlp::internal
 

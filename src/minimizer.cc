@@ -1,6 +1,7 @@
 #include "minimizer.h"
 
 #include <algorithm>
+#include <functional>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -36,8 +37,18 @@ constexpr double kMinStepRegularization = 1e-4;
 // up to k = 19 (on the HS set 2k + 10 gives the same results).
 constexpr int kMaxActiveSetChanges = 20;
 constexpr int kExtraGmresIterations = 20;
+// GMRES iterations of the second-order correction's solve.
+constexpr int kSecondOrderGmresIterations = 10;
 // Re-solves of a step whose set of coordinates fixed at their bound changed.
 constexpr int kMaxBindingResolves = 10;
+// Regularization memory (UpdateRegularizationFloor): after a step the line
+// search cut below kShortStepSize, the next Newton systems start from δ ≥
+// max(kMinStepRegularization, kFloorGrowth × the cut step's δ); each full
+// step divides that floor by kFloorDecay, and below kMinStepRegularization
+// it is dropped.
+constexpr double kShortStepSize = 0.1;
+constexpr double kFloorGrowth = 2.0;
+constexpr double kFloorDecay = 10.0;
 // A step of at most this × max(1, ‖x‖∞) counts as not moving x.
 constexpr double kStalledStepRatio =
     16.0 * std::numeric_limits<double>::epsilon();
@@ -395,10 +406,25 @@ class PdalMinimizer {
   double MeritDirectionalDerivative(const Vector& dx,
                                     const Vector& dlambda) const;
 
-  // Armijo backtracking on the merit along (dx, dλ); on success x_trial_
-  // and lambda_trial_ hold the accepted point.
-  bool SearchAlongStep(const Vector& c, const Vector& dx, const Vector& dlambda,
-                       StepInfo* step);
+  // Armijo backtracking on the merit along (dx, dλ), or along the
+  // second-order-corrected path when the full step fails; on success
+  // x_trial_ and lambda_trial_ hold the accepted point.
+  bool SearchAlongStep(KktSolver* kkt, const Vector& c, const Vector& dx,
+                       const Vector& dlambda, StepInfo* step);
+
+  // The second-order correction (d, dλ_d) of the full step dx, from the
+  // constraints c_full at its end: J d − μ dλ_d = −(c_full − c − J dx) on
+  // the active rows, H d + J_Aᵀ dλ_d = 0, solved with the step's
+  // factorisation. False when there is nothing to correct or the
+  // correction is longer than the step (the quadratic model of c along dx
+  // then says nothing about the full step).
+  bool ComputeSecondOrderCorrection(KktSolver* kkt, const Vector& c,
+                                    const Vector& c_full, const Vector& dx,
+                                    Vector* correction,
+                                    Vector* correction_dlambda) const;
+
+  // The regularization memory after an accepted step (see kShortStepSize).
+  void UpdateRegularizationFloor(const StepInfo& step);
 
   // The derivatives failed at the point the line search accepted (whose
   // values did evaluate): tries shorter steps from (x_old, λ_old), then
@@ -459,6 +485,9 @@ class PdalMinimizer {
   // Constraint progress measure at the last outer iteration.
   double last_progress_ = std::numeric_limits<double>::infinity();
   double linear_solver_time_ = 0.0;
+  // δ added to H before the inertia correction of the next Newton step
+  // (UpdateRegularizationFloor).
+  double regularization_floor_ = 0.0;
   // ‖α dx‖∞ of the last accepted step (0 before the first).
   double last_step_norm_ = 0.0;
   bool hard_bounds_ = false;
@@ -647,8 +676,18 @@ bool PdalMinimizer::ComputeNewtonStep(KktSolver* kkt, Vector* dx,
   Vector r_x, r_lambda;
   NewtonResiduals(active_, lambda_plus_, Vector::Zero(m_), &r_x, &r_lambda);
   KktSolveStats stats;
-  double extra_regularization = 0.0;
+  // The regularization floor is counted as extra regularization, so that
+  // re-solves that restore the unmasked H restore it too.
+  double extra_regularization = regularization_floor_;
+  auto add_floor = [&] {
+    if (regularization_floor_ == 0.0) return;
+    Evaluator::SparseMatrix* h = evaluator_->mutable_hessian();
+    for (int index : evaluator_->hessian_diagonal()) {
+      h->valuePtr()[index] += regularization_floor_;
+    }
+  };
   if (!hard_bounds_) {
+    add_floor();
     if (!SolveForBindingSet(kkt, r_x, r_lambda, dx, dlambda, &stats,
                             &extra_regularization)) {
       return false;
@@ -658,6 +697,7 @@ bool PdalMinimizer::ComputeNewtonStep(KktSolver* kkt, Vector* dx,
   }
   ComputeBindingSet();
   const Evaluator::SparseMatrix unmasked_hessian = evaluator_->hessian();
+  add_floor();
   MaskBindingCoordinates();
   if (!SolveForBindingSet(kkt, r_x, r_lambda, dx, dlambda, &stats,
                           &extra_regularization)) {
@@ -1032,8 +1072,33 @@ double PdalMinimizer::ProjectedDirectionalDerivative(
   return MeritDirectionalDerivative(moved, dlambda);
 }
 
-bool PdalMinimizer::SearchAlongStep(const Vector& c, const Vector& dx,
-                                    const Vector& dlambda, StepInfo* step) {
+bool PdalMinimizer::ComputeSecondOrderCorrection(
+    KktSolver* kkt, const Vector& c, const Vector& c_full, const Vector& dx,
+    Vector* correction, Vector* correction_dlambda) const {
+  const Vector error = c_full - c - evaluator_->jacobian() * dx;
+  Vector r_lambda = Vector::Zero(m_);
+  bool curved = false;
+  for (int i = 0; i < m_; ++i) {
+    if (!active_[i]) continue;
+    r_lambda[i] = error[i];
+    curved = curved || error[i] != 0.0;
+  }
+  if (!curved) return false;
+  // The system factored for the step differs from this one at most in the
+  // rows the active-set rounds changed, so GMRES needs a few iterations.
+  if (!kkt->SolveWithLastFactorization(evaluator_->hessian(), NewtonJacobian(),
+                                       active_, mu_, Vector::Zero(n_),
+                                       r_lambda, kSecondOrderGmresIterations,
+                                       correction, correction_dlambda)) {
+    return false;
+  }
+  ZeroBindingRows(correction);
+  return correction->allFinite() && InfNorm(*correction) <= InfNorm(dx);
+}
+
+bool PdalMinimizer::SearchAlongStep(KktSolver* kkt, const Vector& c,
+                                    const Vector& dx, const Vector& dlambda,
+                                    StepInfo* step) {
   // With hard bounds the search runs along the projected path, which
   // EnsureProjectedDescent made a descent path; the test keeps the
   // unprojected slope, the stricter one (with the projected slope the
@@ -1045,9 +1110,17 @@ bool PdalMinimizer::SearchAlongStep(const Vector& c, const Vector& dx,
   Vector c_trial;
   // Why the last rejected trial was rejected, for the failure message.
   std::string trial_error;
+  // The correction d of the curved path x ⊕ (α dx + α² d), λ + α dλ +
+  // α² dλ_d; empty on the straight path.
+  Vector correction, correction_dlambda;
+  auto path_step = [&](double alpha) {
+    Vector scaled_step = alpha * dx;
+    if (correction.size() > 0) scaled_step += (alpha * alpha) * correction;
+    return scaled_step;
+  };
   auto merit_at = [&](double alpha) {
     double cost_trial = 0.0;
-    const Vector scaled_step = alpha * dx;
+    const Vector scaled_step = path_step(alpha);
     if (!evaluator_->Plus(x_.data(), scaled_step.data(), x_trial_.data())) {
       trial_error = "Plus gave a non-finite or invalid point";
       return std::numeric_limits<double>::infinity();
@@ -1059,8 +1132,29 @@ bool PdalMinimizer::SearchAlongStep(const Vector& c, const Vector& dx,
       return std::numeric_limits<double>::infinity();
     }
     lambda_trial_ = lambda_ + alpha * dlambda;
+    if (correction.size() > 0) {
+      lambda_trial_ += (alpha * alpha) * correction_dlambda;
+    }
     return Merit(cost_trial, c_trial, lambda_trial_, x_trial_);
   };
+  // Second-order correction: when the full step fails, usually because the
+  // constraints curve away from their linearisation (the Maratos effect),
+  // the search bends the path by α² d, which cancels that curvature's
+  // error at α = 1 and keeps the slope at α = 0. The swing-up at N = 1000
+  // crawled for 3000 iterations at steps of 10⁻³ with violations of the
+  // full step 10³ times the linearised ones (docs/algorithm.md).
+  std::function<bool()> bend;
+  if (options_.line_search_second_order_correction && m_ > 0 &&
+      !projector_.has_penalties() && projector_.dense_blocks().empty()) {
+    bend = [&] {
+      if (!ComputeSecondOrderCorrection(kkt, c, c_trial, dx, &correction,
+                                        &correction_dlambda)) {
+        correction.resize(0);
+        return false;
+      }
+      return true;
+    };
+  }
   LineSearchOptions line_search_options;
   line_search_options.armijo_c1 = options_.armijo_c1;
   line_search_options.min_contraction = options_.line_search_min_contraction;
@@ -1071,8 +1165,9 @@ bool PdalMinimizer::SearchAlongStep(const Vector& c, const Vector& dx,
   // full Newton steps along curved constraints are not cut short.
   double reference = -std::numeric_limits<double>::infinity();
   for (double merit : recent_merits_) reference = std::max(reference, merit);
-  const LineSearchResult search = ArmijoBacktracking(
-      line_search_options, merit0, directional_derivative, reference, merit_at);
+  const LineSearchResult search =
+      ArmijoBacktracking(line_search_options, merit0, directional_derivative,
+                         reference, merit_at, bend);
   if (options_.line_search_nonmonotone_memory > 0) {
     recent_merits_.push_back(merit0);
     if (static_cast<int>(recent_merits_.size()) >
@@ -1091,8 +1186,29 @@ bool PdalMinimizer::SearchAlongStep(const Vector& c, const Vector& dx,
     return false;
   }
   step->step_size = search.step_size;
-  step->step_norm = search.step_size * InfNorm(dx);
+  step->step_norm = InfNorm(path_step(search.step_size));
   return true;
+}
+
+void PdalMinimizer::UpdateRegularizationFloor(const StepInfo& step) {
+  // Like Levenberg–Marquardt's damping: a step cut short means the model
+  // is trusted too far, and the smallest δ with the right inertia left a
+  // nearly flat direction along which the constraints curve. A larger δ
+  // bends the next steps towards the merit's gradient instead of cutting
+  // them. Only with constraint rows, where that curvature enters the merit
+  // through 1/μ; without, the line search is the cost's own. Not with
+  // penalties either: there a short step is a kink of the prox, and the
+  // floor made the coupled lasso test cycle.
+  if (m_ == 0 || projector_.has_penalties()) return;
+  if (step.step_size < kShortStepSize) {
+    regularization_floor_ =
+        std::max(kMinStepRegularization, kFloorGrowth * step.regularization);
+  } else if (step.step_size == 1.0) {
+    regularization_floor_ /= kFloorDecay;
+    if (regularization_floor_ < kMinStepRegularization) {
+      regularization_floor_ = 0.0;
+    }
+  }
 }
 
 bool PdalMinimizer::RetreatAlongStep(const Vector& x_old,
@@ -1270,7 +1386,8 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
     if (!ComputeNewtonStep(kkt.get(), &dx, &dlambda, &step)) break;
     RefineActiveSet(kkt.get(), &dx, &dlambda);
     EnsureProjectedDescent(&dx, &dlambda);
-    if (!SearchAlongStep(c, dx, dlambda, &step)) break;
+    if (!SearchAlongStep(kkt.get(), c, dx, dlambda, &step)) break;
+    UpdateRegularizationFloor(step);
 
     Vector gradient_old;
     Eigen::SparseMatrix<double> jacobian_old;

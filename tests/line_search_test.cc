@@ -109,5 +109,59 @@ TEST(ArmijoBacktracking, NonmonotoneReferenceLetsAFullStepIncreaseTheMerit) {
       1.0);
 }
 
+TEST(ArmijoBacktracking, RetriesTheFullStepOnTheBentPath) {
+  // The straight path φ(α) = (10α − 1)² fails at α = 1; the bent one,
+  // (α − 1)², has the same φ(0) and φ'(0) and passes there.
+  bool bent = false;
+  int bends = 0;
+  std::vector<double> trials;
+  const LineSearchResult result = ArmijoBacktracking(
+      LineSearchOptions(), 1.0, -20.0, -kInfinity,
+      [&](double alpha) {
+        trials.push_back(alpha);
+        return bent ? 1.0 - 20.0 * alpha + 19.0 * alpha * alpha
+                    : (10.0 * alpha - 1.0) * (10.0 * alpha - 1.0);
+      },
+      [&] {
+        ++bends;
+        bent = true;
+        return true;
+      });
+  EXPECT_EQ(result.step_size, 1.0);
+  EXPECT_EQ(result.num_evaluations, 2);
+  EXPECT_EQ(bends, 1);
+  EXPECT_EQ(trials, (std::vector<double>{1.0, 1.0}));
+}
+
+TEST(ArmijoBacktracking, BacktracksAsBeforeWhenTheBendIsDeclined) {
+  // A bend that declines leaves the straight search as it was: the same
+  // trials as without one, and it is asked once.
+  auto phi = [](double alpha) {
+    return (10.0 * alpha - 1.0) * (10.0 * alpha - 1.0);
+  };
+  std::vector<double> plain, declined;
+  const LineSearchResult without =
+      ArmijoBacktracking(LineSearchOptions(), 1.0, -20.0, -kInfinity,
+                         [&](double alpha) {
+                           plain.push_back(alpha);
+                           return phi(alpha);
+                         });
+  int bends = 0;
+  const LineSearchResult with = ArmijoBacktracking(
+      LineSearchOptions(), 1.0, -20.0, -kInfinity,
+      [&](double alpha) {
+        declined.push_back(alpha);
+        return phi(alpha);
+      },
+      [&] {
+        ++bends;
+        return false;
+      });
+  EXPECT_EQ(bends, 1);
+  EXPECT_EQ(plain, declined);
+  EXPECT_EQ(with.step_size, without.step_size);
+  EXPECT_LT(with.step_size, 1.0);
+}
+
 }  // namespace
 }  // namespace proxnlp::internal

@@ -735,6 +735,63 @@ TEST(SolverTest, ConstraintScalingKeepsTheUsersUnits) {
   }
 }
 
+// Nocedal and Wright's example 15.4 of the Maratos effect: near x* = (1, 0)
+// on the unit circle the full Newton step lowers f but raises the
+// violation by O(‖dx‖²), which a merit function with a small μ rejects.
+struct MaratosObjective {
+  template <typename T>
+  bool operator()(const T* x, T* value) const {
+    value[0] = T(2.0) * (x[0] * x[0] + x[1] * x[1] - T(1.0)) - x[0];
+    return true;
+  }
+};
+
+struct UnitCircle {
+  template <typename T>
+  bool operator()(const T* x, T* value) const {
+    value[0] = x[0] * x[0] + x[1] * x[1] - T(1.0);
+    return true;
+  }
+};
+
+TEST(SolverTest, SecondOrderCorrectionTakesFullStepsAlongACurvedConstraint) {
+  // With a small μ and the monotone test the straight search cuts nearly
+  // every step and crawls; the corrected path takes full steps near x*.
+  for (bool correction : {false, true}) {
+    double x[2] = {std::cos(0.5), std::sin(0.5)};
+    Problem problem;
+    problem.AddObjectiveTerm(
+        new AutoDiffFunction<MaratosObjective, 1, 2>(new MaratosObjective), x);
+    const ConstraintBlockId circle = problem.AddEqualityConstraintBlock(
+        new AutoDiffFunction<UnitCircle, 1, 2>(new UnitCircle), x);
+    Solver::Options options = TightOptions();
+    options.line_search_second_order_correction = correction;
+    options.line_search_nonmonotone_memory = 0;
+    options.mu_init = 1e-6;
+    options.max_num_iterations = 50;
+    Solver::Summary summary;
+    Solve(options, &problem, &summary);
+    int cut_steps = 0;
+    for (const IterationSummary& row : summary.iterations) {
+      if (row.iteration > 0 && row.step_size < 1.0) ++cut_steps;
+    }
+    if (!correction) {
+      EXPECT_EQ(summary.termination_type, TerminationType::NO_CONVERGENCE);
+      EXPECT_GT(cut_steps, 40);
+      continue;
+    }
+    ASSERT_EQ(summary.termination_type, TerminationType::CONVERGENCE)
+        << summary.FullReport();
+    // Two cut steps far from x* (8 iterations in all when written).
+    EXPECT_LE(cut_steps, 2);
+    EXPECT_LE(summary.num_iterations, 10);
+    EXPECT_NEAR(x[0], 1.0, 1e-9);
+    EXPECT_NEAR(x[1], 0.0, 1e-9);
+    // ∇f + λ∇c = (3, 0) + λ(2, 0) = 0.
+    EXPECT_NEAR(problem.GetMultipliers(circle)[0], -1.5, 1e-8);
+  }
+}
+
 // --- Poses with quaternion blocks and equality constraints -------------------
 
 // Relative-pose error between poses a and b (positions p, unit quaternions q

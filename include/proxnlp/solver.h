@@ -173,6 +173,13 @@ struct Solver {
     /// full Newton steps through curved constraints (the Maratos effect).
     /// 0 gives the monotone Armijo test.
     int line_search_nonmonotone_memory = 4;
+    /// Second-order correction: when the full Newton step fails the
+    /// sufficient-decrease test, the line search runs along the curved path
+    /// x ⊕ (α dx + α² d) instead of the straight one, where d (from the
+    /// step's factorisation) cancels the constraints' second-order error
+    /// at α = 1. The path has the step's slope at α = 0. It is skipped when
+    /// d is longer than dx.
+    bool line_search_second_order_correction = true;
     /// Below this step length the line search gives up and takes the step
     /// (the merit is then assumed flat to rounding).
     double min_step_size = 1e-12;
