@@ -500,6 +500,11 @@ class PdalMinimizer {
   // Merits at the last iterations of the current subproblem (μ, λ_e fixed),
   // for the nonmonotone line search.
   std::deque<double> recent_merits_;
+  // Every constraint row is a hard bound (no augmented-Lagrangian row).
+  bool only_hard_bound_rows_ = false;
+  // The rest of the current subproblem uses the monotone test (see
+  // SearchAlongStep).
+  bool monotone_search_ = false;
   InfeasibilityDetector infeasibility_;
 };
 
@@ -658,6 +663,7 @@ bool PdalMinimizer::UpdateOuterLoop(const Vector& c, double violation,
     }
     // The merit function changed with μ or λ_e.
     recent_merits_.clear();
+    monotone_search_ = false;
     UpdateShiftedConstraints();
   }
   return true;
@@ -1118,6 +1124,8 @@ bool PdalMinimizer::SearchAlongStep(KktSolver* kkt, const Vector& c,
     if (correction.size() > 0) scaled_step += (alpha * alpha) * correction;
     return scaled_step;
   };
+  // The merit at the last trial, which is the accepted one on success.
+  double trial_merit = 0.0;
   auto merit_at = [&](double alpha) {
     double cost_trial = 0.0;
     const Vector scaled_step = path_step(alpha);
@@ -1135,7 +1143,8 @@ bool PdalMinimizer::SearchAlongStep(KktSolver* kkt, const Vector& c,
     if (correction.size() > 0) {
       lambda_trial_ += (alpha * alpha) * correction_dlambda;
     }
-    return Merit(cost_trial, c_trial, lambda_trial_, x_trial_);
+    trial_merit = Merit(cost_trial, c_trial, lambda_trial_, x_trial_);
+    return trial_merit;
   };
   // Second-order correction: when the full step fails, usually because the
   // constraints curve away from their linearisation (the Maratos effect),
@@ -1164,7 +1173,21 @@ bool PdalMinimizer::SearchAlongStep(KktSolver* kkt, const Vector& c,
   // largest merit of the last few iterations of this subproblem, so that
   // full Newton steps along curved constraints are not cut short.
   double reference = -std::numeric_limits<double>::infinity();
-  for (double merit : recent_merits_) reference = std::max(reference, merit);
+  if (!monotone_search_) {
+    for (double merit : recent_merits_) reference = std::max(reference, merit);
+  }
+  // Without augmented-Lagrangian rows the nonmonotone test has no curved
+  // constraint to let full steps through, and an increase it accepts on a
+  // step the box cuts comes from the projection's kink: after one such
+  // increase the subproblem goes on with the monotone test (parking-garage
+  // ±0.05 m, where such increases alternated with decreases for 25
+  // iterations: 89 → 54 iterations; TP 2 24 → 8; docs/benchmarks.md).
+  bool step_leaves_box = false;
+  if (only_hard_bound_rows_ && !monotone_search_) {
+    Vector full_step(x_.size());
+    step_leaves_box = evaluator_->Plus(x_.data(), dx.data(), full_step.data()) &&
+                      bounds_.Project(&full_step);
+  }
   const LineSearchResult search =
       ArmijoBacktracking(line_search_options, merit0, directional_derivative,
                          reference, merit_at, bend);
@@ -1174,6 +1197,9 @@ bool PdalMinimizer::SearchAlongStep(KktSolver* kkt, const Vector& c,
         options_.line_search_nonmonotone_memory) {
       recent_merits_.pop_front();
     }
+  }
+  if (step_leaves_box && search.step_size > 0.0 && trial_merit > merit0) {
+    monotone_search_ = true;
   }
   summary_->num_line_search_evaluations += search.num_evaluations;
   step->line_search_evaluations = search.num_evaluations;
@@ -1265,6 +1291,8 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
   lambda_ = lambda0;
   lambda_e_ = lambda0;
   hard_bounds_ = options_.hard_parameter_bounds && !bounds_.empty();
+  only_hard_bound_rows_ =
+      hard_bounds_ && m_ == static_cast<int>(bounds_.coordinates().size());
   if (hard_bounds_) {
     for (const BoundProjection::Coordinate& k : bounds_.coordinates()) {
       lambda_[k.row] = 0.0;
