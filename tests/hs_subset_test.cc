@@ -117,5 +117,22 @@ TEST(HsSubset, Tp71InAtMostTenIterations) {
   EXPECT_LE(r.iterations, 10);
 }
 
+// TP 2 (Rosenbrock with the bound x₂ ≥ 1.5, active at the solution the
+// book's x*, f* = 0.050426): its full steps cross the bound, and the
+// nonmonotone test let the projected iterates rise and fall for 24
+// iterations; the monotone test after the first such rise takes 8
+// (docs/algorithm.md, "The line search").
+TEST(HsSubset, Tp2OnItsBoundInAtMostTwelveIterations) {
+  using P = FindProblem<2, AllProblems>::type;
+  TimingOptions once;
+  once.min_solves = once.max_solves = 1;
+  const SolveRecord r = SolveWithProxnlp<P>(BenchmarkProxnlpOptions(), once);
+  EXPECT_TRUE(r.converged) << r.status;
+  EXPECT_LE(r.violation, kMaxViolation);
+  const std::vector<double> x_star = P::Solution();
+  EXPECT_NEAR(r.f, P::Objective(x_star.data()), kObjectiveTolerance);
+  EXPECT_LE(r.iterations, 12);
+}
+
 }  // namespace
 }  // namespace proxnlp_hs
