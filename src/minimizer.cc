@@ -295,6 +295,9 @@ class PdalMinimizer {
   // H by those of the identity, and writes J with their columns zeroed into
   // masked_jacobian_.
   void MaskBindingCoordinates();
+
+  // Adds `value` to every diagonal entry of the evaluator's H.
+  void AddToHessianDiagonal(double value);
   // Puts the unmasked H (`hessian`, plus `regularization` on the diagonal)
   // back into the evaluator and masks it for the current binding set.
   void RemaskBindingCoordinates(const Evaluator::SparseMatrix& hessian,
@@ -671,12 +674,7 @@ bool PdalMinimizer::UpdateOuterLoop(const Vector& c, double violation,
 
 bool PdalMinimizer::ComputeNewtonStep(KktSolver* kkt, Vector* dx,
                                       Vector* dlambda, StepInfo* step) {
-  if (options_.rho > 0.0) {
-    Evaluator::SparseMatrix* h = evaluator_->mutable_hessian();
-    for (int index : evaluator_->hessian_diagonal()) {
-      h->valuePtr()[index] += options_.rho;
-    }
-  }
+  if (options_.rho > 0.0) AddToHessianDiagonal(options_.rho);
   // The same right-hand sides serve every solve of this step; r_x is also
   // the Lagrangian gradient the re-solves below predict from.
   Vector r_x, r_lambda;
@@ -685,15 +683,8 @@ bool PdalMinimizer::ComputeNewtonStep(KktSolver* kkt, Vector* dx,
   // The regularization floor is counted as extra regularization, so that
   // re-solves that restore the unmasked H restore it too.
   double extra_regularization = regularization_floor_;
-  auto add_floor = [&] {
-    if (regularization_floor_ == 0.0) return;
-    Evaluator::SparseMatrix* h = evaluator_->mutable_hessian();
-    for (int index : evaluator_->hessian_diagonal()) {
-      h->valuePtr()[index] += regularization_floor_;
-    }
-  };
   if (!hard_bounds_) {
-    add_floor();
+    if (regularization_floor_ > 0.0) AddToHessianDiagonal(regularization_floor_);
     if (!SolveForBindingSet(kkt, r_x, r_lambda, dx, dlambda, &stats,
                             &extra_regularization)) {
       return false;
@@ -703,7 +694,7 @@ bool PdalMinimizer::ComputeNewtonStep(KktSolver* kkt, Vector* dx,
   }
   ComputeBindingSet();
   const Evaluator::SparseMatrix unmasked_hessian = evaluator_->hessian();
-  add_floor();
+  if (regularization_floor_ > 0.0) AddToHessianDiagonal(regularization_floor_);
   MaskBindingCoordinates();
   if (!SolveForBindingSet(kkt, r_x, r_lambda, dx, dlambda, &stats,
                           &extra_regularization)) {
@@ -855,14 +846,16 @@ bool PdalMinimizer::UpdateBindingSetFromStep(const Vector& dx,
 
 void PdalMinimizer::RemaskBindingCoordinates(
     const Evaluator::SparseMatrix& hessian, double regularization) {
-  Evaluator::SparseMatrix* h = evaluator_->mutable_hessian();
-  *h = hessian;
-  if (regularization > 0.0) {
-    for (int index : evaluator_->hessian_diagonal()) {
-      h->valuePtr()[index] += regularization;
-    }
-  }
+  *evaluator_->mutable_hessian() = hessian;
+  if (regularization > 0.0) AddToHessianDiagonal(regularization);
   MaskBindingCoordinates();
+}
+
+void PdalMinimizer::AddToHessianDiagonal(double value) {
+  Evaluator::SparseMatrix* h = evaluator_->mutable_hessian();
+  for (int index : evaluator_->hessian_diagonal()) {
+    h->valuePtr()[index] += value;
+  }
 }
 
 void PdalMinimizer::MaskBindingCoordinates() {
@@ -1035,10 +1028,7 @@ bool PdalMinimizer::SolveWithStepLimit(
     }
     const double increase =
         std::max(10.0 * delta, kMinStepRegularization) - *extra_regularization;
-    Evaluator::SparseMatrix* h = evaluator_->mutable_hessian();
-    for (int index : evaluator_->hessian_diagonal()) {
-      h->valuePtr()[index] += increase;
-    }
+    AddToHessianDiagonal(increase);
     *extra_regularization += increase;
   }
 }
@@ -1176,18 +1166,6 @@ bool PdalMinimizer::SearchAlongStep(KktSolver* kkt, const Vector& c,
   if (!monotone_search_) {
     for (double merit : recent_merits_) reference = std::max(reference, merit);
   }
-  // Without augmented-Lagrangian rows the nonmonotone test has no curved
-  // constraint to let full steps through, and an increase it accepts on a
-  // step the box cuts comes from the projection's kink: after one such
-  // increase the subproblem goes on with the monotone test (parking-garage
-  // ±0.05 m, where such increases alternated with decreases for 25
-  // iterations: 89 → 54 iterations; TP 2 24 → 8; docs/benchmarks.md).
-  bool step_leaves_box = false;
-  if (only_hard_bound_rows_ && !monotone_search_) {
-    Vector full_step(x_.size());
-    step_leaves_box = evaluator_->Plus(x_.data(), dx.data(), full_step.data()) &&
-                      bounds_.Project(&full_step);
-  }
   const LineSearchResult search =
       ArmijoBacktracking(line_search_options, merit0, directional_derivative,
                          reference, merit_at, bend);
@@ -1198,8 +1176,18 @@ bool PdalMinimizer::SearchAlongStep(KktSolver* kkt, const Vector& c,
       recent_merits_.pop_front();
     }
   }
-  if (step_leaves_box && search.step_size > 0.0 && trial_merit > merit0) {
-    monotone_search_ = true;
+  // Without augmented-Lagrangian rows the nonmonotone test has no curved
+  // constraint to let full steps through, and an increase it accepts on a
+  // step the box cuts comes from the projection's kink: after one such
+  // increase the subproblem goes on with the monotone test (parking-garage
+  // ±0.05 m, where such increases alternated with decreases for 25
+  // iterations: 89 → 54 iterations; TP 2 24 → 8; docs/benchmarks.md).
+  if (only_hard_bound_rows_ && !monotone_search_ && search.step_size > 0.0 &&
+      trial_merit > merit0) {
+    Vector full_step(x_.size());
+    monotone_search_ =
+        evaluator_->Plus(x_.data(), dx.data(), full_step.data()) &&
+        bounds_.Project(&full_step);
   }
   summary_->num_line_search_evaluations += search.num_evaluations;
   step->line_search_evaluations = search.num_evaluations;
