@@ -37,6 +37,14 @@ struct FindProblem<kNumber, std::tuple<P, Ps...>> {
       typename FindProblem<kNumber, std::tuple<Ps...>>::type>;
 };
 
+// One proxnlp solve of P with the benchmark's settings.
+template <class P>
+SolveRecord SolveOnce() {
+  TimingOptions once;
+  once.min_solves = once.max_solves = 1;
+  return SolveWithProxnlp<P>(BenchmarkProxnlpOptions(), once);
+}
+
 constexpr double kMaxViolation = 1e-6;
 constexpr double kObjectiveTolerance = 1e-6;
 
@@ -50,9 +58,7 @@ void ExpectSolvedToReference() {
     ASSERT_EQ(static_cast<int>(x_star.size()), P::kNumVariables)
         << "the subset holds problems with a published x* only";
     const double f_ref = P::Objective(x_star.data());
-    TimingOptions once;
-    once.min_solves = once.max_solves = 1;
-    const SolveRecord r = SolveWithProxnlp<P>(BenchmarkProxnlpOptions(), once);
+    const SolveRecord r = SolveOnce<P>();
     EXPECT_TRUE(r.converged)
         << r.status << " after " << r.iterations << " iterations";
     EXPECT_LE(r.violation, kMaxViolation);
@@ -110,9 +116,7 @@ HS_SUBSET_TEST(109, MixedBadlyScaled)
 // iterations (IPOPT needs 8; 9 today).
 TEST(HsSubset, Tp71InAtMostTenIterations) {
   using P = FindProblem<71, AllProblems>::type;
-  TimingOptions once;
-  once.min_solves = once.max_solves = 1;
-  const SolveRecord r = SolveWithProxnlp<P>(BenchmarkProxnlpOptions(), once);
+  const SolveRecord r = SolveOnce<P>();
   EXPECT_TRUE(r.converged) << r.status;
   EXPECT_LE(r.iterations, 10);
 }
@@ -124,9 +128,7 @@ TEST(HsSubset, Tp71InAtMostTenIterations) {
 // (docs/algorithm.md, "The line search").
 TEST(HsSubset, Tp2OnItsBoundInAtMostTwelveIterations) {
   using P = FindProblem<2, AllProblems>::type;
-  TimingOptions once;
-  once.min_solves = once.max_solves = 1;
-  const SolveRecord r = SolveWithProxnlp<P>(BenchmarkProxnlpOptions(), once);
+  const SolveRecord r = SolveOnce<P>();
   EXPECT_TRUE(r.converged) << r.status;
   EXPECT_LE(r.violation, kMaxViolation);
   const std::vector<double> x_star = P::Solution();
