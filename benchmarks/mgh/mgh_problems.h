@@ -130,16 +130,15 @@ struct Gaussian {
 
 // MGH 11: Gulf research and development function,
 // r_i = exp(−|y_i − x2|^x3 / x1) − t_i, t_i = i/100,
-// y_i = 25 + (−50 ln t_i)^(2/3), m = 99 (as in CUTEst's GULF). The
-// published constrained optimum 5.8281431e-5 is not reproduced with this
-// formulation on this box (all solvers end near f = 5.1 from x0); on the box
-// [0.1, 100]×[0, 25.6]×[0, 5] f reaches 0 at (50, 25, 1.5). The source of
-// that number is unclear; docs/benchmarks.md reports the discrepancy.
+// y_i = 25 + (−50 ln t_i)^(2/3), m = 3: the m for which the published
+// constrained optimum is reproduced (f = 5.8281431e-5 at (10, 10, 0.940603),
+// on two upper bounds), as for MGH 12. With m = 99 (CUTEst's GULF) the box's
+// minimum is f ≈ 5.12, and f = 0 at (50, 25, 1.5) lies outside the box.
 struct GulfResearch {
   static constexpr int kNumber = 11;
   static constexpr const char* kName = "Gulf research and development";
   static constexpr int kNumParameters = 3;
-  static constexpr int kNumResiduals = 99;
+  static constexpr int kNumResiduals = 3;
   static constexpr std::array<double, 3> kStart = {5.0, 2.5, 0.15};
   static constexpr std::array<double, 3> kLower = {1e-16, 0.0, 0.0};
   static constexpr std::array<double, 3> kUpper = {10.0, 10.0, 10.0};
