@@ -33,7 +33,12 @@ target_link_libraries(proxnlp PUBLIC Ceres::ceres Eigen3::Eigen)
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 target_include_directories(proxnlp PRIVATE ${CHOLMOD_INCLUDE_DIR})
-target_link_libraries(proxnlp PRIVATE ${CHOLMOD_LIBRARY})
+# LAPACK and BLAS (the ones CHOLMOD uses) for the supernodal numeric
+# factorisation in src/supernodal_cholesky.cc.
+find_library(LAPACK_LIBRARY lapack REQUIRED)
+find_library(BLAS_LIBRARY blas REQUIRED)
+target_link_libraries(proxnlp PRIVATE ${CHOLMOD_LIBRARY} ${LAPACK_LIBRARY}
+  ${BLAS_LIBRARY})
 set_target_properties(proxnlp PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Sanitizers: every target linking proxnlp (tests, examples, benchmarks, the
@@ -68,7 +73,7 @@ if(PROXNLP_BUILD_TESTS)
     add_executable(${test_name} ${test_source})
     target_link_libraries(${test_name} PRIVATE proxnlp GTest::gtest_main GTest::gmock)
     target_include_directories(${test_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src
-      ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks)
+      ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks ${CHOLMOD_INCLUDE_DIR})
     target_compile_definitions(${test_name} PRIVATE
       PROXNLP_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../shared/data")
     gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60)
@@ -84,7 +89,7 @@ if(PROXNLP_BUILD_TESTS)
     line_search_test line_search_interpolation_test block_sparse_pattern_test
     problem_test program_test misuse_test fault_injection_test
     infeasibility_test infeasibility_detector_test stress_test
-    determinism_test preconditioned_gmres_test)
+    determinism_test preconditioned_gmres_test supernodal_cholesky_test)
 endif()
 
 if(PROXNLP_BUILD_EXAMPLES)

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cholmod.h"
+#include "supernodal_cholesky.h"
 
 namespace proxnlp::internal {
 namespace {
@@ -175,7 +176,12 @@ class Cholmod {
   Factorization Factorize(double delta, double pivot_relative_tolerance) {
     double beta[2] = {delta, 0.0};
     int ok = 0;
-    {
+    if (supernodal_ && serial_) {
+      // Same factor without CHOLMOD's per-supernode OpenMP regions (see
+      // supernodal_cholesky.h).
+      ok = supernodal_cholesky_.Factorize(*matrix_, delta, factor_,
+                                          &common_) == -1;
+    } else {
       const SerialOpenMpScope serial(serial_);
       ok = cholmod_factorize_p(matrix_, beta, nullptr, 0, factor_, &common_);
     }
@@ -267,6 +273,7 @@ class Cholmod {
   // permutation_[k] of S.
   std::vector<int> permutation_;
   bool supernodal_ = false;
+  SupernodalCholesky supernodal_cholesky_;
 };
 
 class CondensedKktSolver final : public KktSolver {
