@@ -1,7 +1,5 @@
 #include "condensed_kkt_solver.h"
 
-#include <dlfcn.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -20,52 +18,11 @@ double InfNorm(const Vector& v) {
   return v.size() == 0 ? 0.0 : v.lpNorm<Eigen::Infinity>();
 }
 
-// While alive, makes the OpenMP parallel regions opened by the calling
-// thread run on that thread alone (max-active-levels 0, which libgomp
-// keeps per thread; restored on exit). CHOLMOD's supernodal factorisation
-// opens several regions per supernode with a fixed team of 4; on a loaded
-// or small machine waking that team costs more than the work it shares,
-// and a one-thread solve should not start threads at all. The OpenMP
-// runtime is the one CHOLMOD brought into the process, looked up at run
-// time: without one (CHOLMOD built without OpenMP) this does nothing.
-class SerialOpenMpScope {
- public:
-  explicit SerialOpenMpScope(bool active) {
-    if (!active || Api().get == nullptr || Api().set == nullptr) return;
-    saved_ = Api().get();
-    Api().set(0);
-  }
-  ~SerialOpenMpScope() {
-    if (saved_ >= 0) Api().set(saved_);
-  }
-  SerialOpenMpScope(const SerialOpenMpScope&) = delete;
-  SerialOpenMpScope& operator=(const SerialOpenMpScope&) = delete;
-
- private:
-  struct Functions {
-    int (*get)() = nullptr;
-    void (*set)(int) = nullptr;
-  };
-  static const Functions& Api() {
-    static const Functions functions = [] {
-      Functions f;
-      f.get = reinterpret_cast<int (*)()>(
-          dlsym(RTLD_DEFAULT, "omp_get_max_active_levels"));
-      f.set = reinterpret_cast<void (*)(int)>(
-          dlsym(RTLD_DEFAULT, "omp_set_max_active_levels"));
-      return f;
-    }();
-    return functions;
-  }
-  int saved_ = -1;
-};
-
 // Owns a cholmod_common and what was allocated with it, so that every exit
 // path frees them.
 class Cholmod {
  public:
-  // `serial`: see SerialOpenMpScope.
-  explicit Cholmod(bool serial) : serial_(serial) {
+  Cholmod() {
     cholmod_start(&common_);
     // Errors are returned through `status`, not printed: a non-positive-
     // definite matrix is an expected outcome of inertia correction.
@@ -91,13 +48,12 @@ class Cholmod {
   // CSC pattern (sorted, diagonal included) and creates CHOLMOD's matrix
   // for it. CHOLMOD's fill-reducing ordering P is computed once, here, and
   // the matrix is then stored already permuted, P S Pᵀ, with a factor
-  // analysed in the natural order: cholmod_factorize then works on our
-  // array directly, where with the ordering inside the factor it builds
-  // one or two permuted transposes (new memory the size of S) at every
-  // factorisation. The stored layout is the one those transposes produce
-  // (found by transposing entry indices once), so that the factorisation
-  // sees the same entries in the same order and computes the same factor
-  // bit for bit. `entry_positions` receives, for each entry of the given
+  // analysed in the natural order: the numeric factorisation then works on
+  // our array directly, where cholmod_factorize with the ordering inside
+  // the factor builds one or two permuted transposes (new memory the size
+  // of S) at every factorisation. The stored layout is the one those
+  // transposes produce (found by transposing entry indices once): triu for
+  // CHOLMOD's simplicial LDLᵀ, tril for our supernodal LLᵀ. `entry_positions` receives, for each entry of the given
   // pattern, its index in values(). Returns false when CHOLMOD fails.
   bool Analyze(int n, const std::vector<int>& column_starts,
                const std::vector<int>& rows,
@@ -176,13 +132,12 @@ class Cholmod {
   Factorization Factorize(double delta, double pivot_relative_tolerance) {
     double beta[2] = {delta, 0.0};
     int ok = 0;
-    if (supernodal_ && serial_) {
-      // Same factor without CHOLMOD's per-supernode OpenMP regions (see
-      // supernodal_cholesky.h).
+    if (supernodal_) {
+      // CHOLMOD's analysis and layout, our numeric phase (see
+      // supernodal_cholesky.h for why).
       ok = supernodal_cholesky_.Factorize(*matrix_, delta, factor_,
                                           &common_) == -1;
     } else {
-      const SerialOpenMpScope serial(serial_);
       ok = cholmod_factorize_p(matrix_, beta, nullptr, 0, factor_, &common_);
     }
     if (!ok || common_.status != CHOLMOD_OK || factor_->minor < factor_->n) {
@@ -258,7 +213,6 @@ class Cholmod {
     }
   }
 
-  const bool serial_;
   cholmod_common common_;
   cholmod_sparse* matrix_ = nullptr;
   cholmod_factor* factor_ = nullptr;
@@ -285,7 +239,6 @@ class CondensedKktSolver final : public KktSolver {
         m_(static_cast<int>(jacobian.rows())),
         hessian_nonzeros_(hessian.nonZeros()),
         jacobian_nonzeros_(jacobian.nonZeros()),
-        cholmod_(options.num_threads <= 1),
         mask_(m_) {}
 
   bool Initialize(const SparseMatrix& hessian, const SparseMatrix& jacobian,

@@ -51,11 +51,6 @@ struct KktSolverOptions {
   // above this × (1 + ‖rhs‖∞) is discarded and the step solved by LDLᵀ of
   // the full system.
   double condensed_acceptance_relative_tolerance = 1e-10;
-  // SPARSE_CHOLESKY only: with 1, CHOLMOD's OpenMP parallel regions (a
-  // fixed team of 4 in the supernodal factorisation, whatever the machine)
-  // run on the calling thread alone; otherwise CHOLMOD picks its team. The
-  // factor is the same either way.
-  int num_threads = 1;
 };
 
 // The values of δ the inertia correction tries, in order, as IPOPT's:

@@ -18,8 +18,8 @@ namespace proxnlp::internal {
 // parking-garage (≈ 2000 supernodes) that was a third of the constrained
 // solve's time (docs/benchmarks_scale.md); this is the same left-looking
 // algorithm (dense blocks, BLAS/LAPACK for every block operation) without
-// the regions. It is serial: with more than one thread the caller keeps
-// CHOLMOD's own factorisation.
+// the regions. It is serial, as the whole factorisation path is
+// (num_threads parallelises the evaluation only).
 class SupernodalCholesky {
  public:
   // Factors lower + δI into `factor`. `lower` is the lower triangle of A
