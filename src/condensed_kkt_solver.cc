@@ -53,8 +53,9 @@ class Cholmod {
   // the factor builds one or two permuted transposes (new memory the size
   // of S) at every factorisation. The stored layout is the one those
   // transposes produce (found by transposing entry indices once): triu for
-  // CHOLMOD's simplicial LDLᵀ, tril for our supernodal LLᵀ. `entry_positions` receives, for each entry of the given
-  // pattern, its index in values(). Returns false when CHOLMOD fails.
+  // CHOLMOD's simplicial LDLᵀ, tril for the supernodal LLᵀ.
+  // `entry_positions` receives, for each entry of the given pattern, its
+  // index in values(). Returns false when CHOLMOD fails.
   bool Analyze(int n, const std::vector<int>& column_starts,
                const std::vector<int>& rows,
                std::vector<int>* entry_positions) {
@@ -135,8 +136,9 @@ class Cholmod {
     if (supernodal_) {
       // CHOLMOD's analysis and layout, our numeric phase (see
       // supernodal_cholesky.h for why).
-      ok = supernodal_cholesky_.Factorize(*matrix_, delta, factor_,
-                                          &common_) == -1;
+      const int failed_column =
+          supernodal_cholesky_.Factorize(*matrix_, delta, factor_, &common_);
+      ok = failed_column == -1;
     } else {
       ok = cholmod_factorize_p(matrix_, beta, nullptr, 0, factor_, &common_);
     }

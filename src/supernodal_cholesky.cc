@@ -10,10 +10,10 @@ void dpotrf_(const char* uplo, const int* n, double* a, const int* lda,
 void dsyrk_(const char* uplo, const char* trans, const int* n, const int* k,
             const double* alpha, const double* a, const int* lda,
             const double* beta, double* c, const int* ldc);
-void dgemm_(const char* transa, const char* transb, const int* m,
-            const int* n, const int* k, const double* alpha, const double* a,
-            const int* lda, const double* b, const int* ldb,
-            const double* beta, double* c, const int* ldc);
+void dgemm_(const char* transa, const char* transb, const int* m, const int* n,
+            const int* k, const double* alpha, const double* a, const int* lda,
+            const double* b, const int* ldb, const double* beta, double* c,
+            const int* ldc);
 void dtrsm_(const char* side, const char* uplo, const char* transa,
             const char* diag, const int* m, const int* n, const double* alpha,
             const double* a, const int* lda, double* b, const int* ldb);
@@ -167,8 +167,8 @@ int SupernodalCholesky::UpdateFromDescendant(const cholmod_factor& factor,
   const int first_column = layout.super[s];
   for (int j = 0; j < num_inside; ++j) {
     double* column =
-        block + static_cast<size_t>(rows_d[first + j] - first_column) *
-                    num_rows_s;
+        block +
+        static_cast<size_t>(rows_d[first + j] - first_column) * num_rows_s;
     const double* update = update_.data() + static_cast<size_t>(j) * num_all;
     for (int i = j; i < num_all; ++i) {
       column[local_row_[rows_d[first + i]]] -= update[i];

@@ -12,14 +12,14 @@ namespace proxnlp::internal {
 // symbolic structure (supernodes, row patterns, value layout) and its solve
 // routines stay in use; only cholmod_factorize's numeric phase is replaced.
 //
-// Why not cholmod_factorize: Debian's CHOLMOD opens three or so OpenMP
+// Why not cholmod_factorize: Debian's CHOLMOD opens several OpenMP
 // parallel regions per supernode, and even run on one thread each region
 // allocates and frees a team and makes a futex system call. On
-// parking-garage (≈ 2000 supernodes) that was a third of the constrained
-// solve's time (docs/benchmarks_scale.md); this is the same left-looking
-// algorithm (dense blocks, BLAS/LAPACK for every block operation) without
-// the regions. It is serial, as the whole factorisation path is
-// (num_threads parallelises the evaluation only).
+// parking-garage (about 5800 futex calls per factorisation) that was a third
+// of the constrained solve's time (docs/benchmarks_scale.md); this is the
+// same left-looking algorithm (dense blocks, BLAS/LAPACK for every block
+// operation) without the regions. It is serial, as the whole factorisation
+// path is (num_threads parallelises the evaluation only).
 class SupernodalCholesky {
  public:
   // Factors lower + δI into `factor`. `lower` is the lower triangle of A

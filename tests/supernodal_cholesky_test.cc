@@ -69,8 +69,8 @@ class Fixture {
     for (int j = 0; j < n_; ++j) {
       for (int i = j; i < n_; ++i) nnz += dense(i, j) != 0.0;
     }
-    lower_ = cholmod_allocate_sparse(n_, n_, nnz, 1, 1, -1, CHOLMOD_REAL,
-                                     &common_);
+    lower_ =
+        cholmod_allocate_sparse(n_, n_, nnz, 1, 1, -1, CHOLMOD_REAL, &common_);
     int* starts = static_cast<int*>(lower_->p);
     int* rows = static_cast<int*>(lower_->i);
     double* values = static_cast<double*>(lower_->x);
@@ -140,8 +140,7 @@ TEST(SupernodalCholesky, MatchesCholmodsFactorAndSolves) {
   ASSERT_GT(ours->nsuper, 20u);
   SupernodalCholesky cholesky;
   const double delta = 0.25;
-  ASSERT_EQ(cholesky.Factorize(*fixture.lower(), delta, ours,
-                               fixture.common()),
+  ASSERT_EQ(cholesky.Factorize(*fixture.lower(), delta, ours, fixture.common()),
             -1);
   EXPECT_EQ(ours->minor, ours->n);
   ASSERT_TRUE(fixture.CholmodFactorize(delta, reference));
@@ -164,12 +163,10 @@ TEST(SupernodalCholesky, RefactorsTheSameFactorWithANewShift) {
   Fixture fixture(a);
   cholmod_factor* factor = fixture.Analyze();
   SupernodalCholesky cholesky;
-  ASSERT_EQ(cholesky.Factorize(*fixture.lower(), 0.0, factor,
-                               fixture.common()),
+  ASSERT_EQ(cholesky.Factorize(*fixture.lower(), 0.0, factor, fixture.common()),
             -1);
-  ASSERT_EQ(cholesky.Factorize(*fixture.lower(), 10.0, factor,
-                               fixture.common()),
-            -1);
+  ASSERT_EQ(
+      cholesky.Factorize(*fixture.lower(), 10.0, factor, fixture.common()), -1);
   const Eigen::VectorXd b = Eigen::VectorXd::Ones(a.rows());
   const Eigen::MatrixXd shifted =
       a + 10.0 * Eigen::MatrixXd::Identity(a.rows(), a.cols());
