@@ -74,23 +74,44 @@ int SupernodalCholesky::Factorize(const cholmod_sparse& lower, double delta,
   const int* a_starts = static_cast<const int*>(lower.p);
   const int* a_rows = static_cast<const int*>(lower.i);
   const double* a_values = static_cast<const double*>(lower.x);
+  const size_t nnz = static_cast<size_t>(a_starts[n]);
+  const bool reuse = last_factor_ == factor && last_lower_ == &lower &&
+                     last_delta_ == delta && last_values_.size() == nnz;
+  recompute_.assign(num_supernodes, reuse ? 0 : 1);
+  if (reuse) {
+    for (int s = 0; s < num_supernodes; ++s) {
+      const int begin = a_starts[layout.super[s]];
+      const int end = a_starts[layout.super[s + 1]];
+      recompute_[s] = !std::equal(a_values + begin, a_values + end,
+                                  last_values_.begin() + begin);
+    }
+  }
+  // Until this factorisation succeeds, the blocks are not reusable.
+  last_factor_ = nullptr;
+  num_recomputed_ = 0;
   for (int s = 0; s < num_supernodes; ++s) {
     const int first_column = layout.super[s];
     const int num_columns = layout.NumColumns(s);
     const int num_rows = layout.NumRows(s);
     const int* rows = layout.rows + layout.row_start[s];
-    for (int i = 0; i < num_rows; ++i) local_row_[rows[i]] = i;
+    for (int d = pending_head_[s]; d != kNone && !recompute_[s];
+         d = pending_next_[d]) {
+      if (recompute_[d]) recompute_[s] = 1;
+    }
     double* block = layout.Block(s);
-    std::fill_n(block, static_cast<size_t>(num_rows) * num_columns, 0.0);
-
-    // Scatter A's columns (and δ) into the block.
-    for (int j = 0; j < num_columns; ++j) {
-      const int k = first_column + j;
-      double* column = block + static_cast<size_t>(j) * num_rows;
-      for (int p = a_starts[k]; p < a_starts[k + 1]; ++p) {
-        if (a_rows[p] >= k) column[local_row_[a_rows[p]]] += a_values[p];
+    if (recompute_[s]) {
+      ++num_recomputed_;
+      for (int i = 0; i < num_rows; ++i) local_row_[rows[i]] = i;
+      std::fill_n(block, static_cast<size_t>(num_rows) * num_columns, 0.0);
+      // Scatter A's columns (and δ) into the block.
+      for (int j = 0; j < num_columns; ++j) {
+        const int k = first_column + j;
+        double* column = block + static_cast<size_t>(j) * num_rows;
+        for (int p = a_starts[k]; p < a_starts[k + 1]; ++p) {
+          if (a_rows[p] >= k) column[local_row_[a_rows[p]]] += a_values[p];
+        }
+        column[j] += delta;
       }
-      column[j] += delta;
     }
 
     // Updates from every earlier supernode with rows in these columns;
@@ -99,7 +120,9 @@ int SupernodalCholesky::Factorize(const cholmod_sparse& lower, double delta,
     pending_head_[s] = kNone;
     while (d != kNone) {
       const int next_in_list = pending_next_[d];
-      next_row_[d] = UpdateFromDescendant(*factor, d, next_row_[d], s);
+      next_row_[d] = recompute_[s]
+                         ? UpdateFromDescendant(*factor, d, next_row_[d], s)
+                         : EndOfRowsIn(*factor, d, next_row_[d], s);
       if (next_row_[d] < layout.NumRows(d)) {
         const int target =
             column_supernode_[layout.rows[layout.row_start[d] + next_row_[d]]];
@@ -109,6 +132,15 @@ int SupernodalCholesky::Factorize(const cholmod_sparse& lower, double delta,
       d = next_in_list;
     }
 
+    if (!recompute_[s]) {
+      if (num_rows > num_columns) {
+        next_row_[s] = num_columns;
+        const int target = column_supernode_[rows[num_columns]];
+        pending_next_[s] = pending_head_[target];
+        pending_head_[target] = s;
+      }
+      continue;
+    }
     // L_ss = chol(block's top), L_rest = rest · L_ss⁻ᵀ.
     int info = 0;
     dpotrf_("L", &num_columns, block, &num_rows, &info);
@@ -132,7 +164,22 @@ int SupernodalCholesky::Factorize(const cholmod_sparse& lower, double delta,
     }
   }
   factor->minor = static_cast<size_t>(n);
+  last_values_.assign(a_values, a_values + nnz);
+  last_delta_ = delta;
+  last_lower_ = &lower;
+  last_factor_ = factor;
   return -1;
+}
+
+int SupernodalCholesky::EndOfRowsIn(const cholmod_factor& factor, int d,
+                                    int first, int s) const {
+  const Layout layout(factor);
+  const int num_rows_d = layout.NumRows(d);
+  const int* rows_d = layout.rows + layout.row_start[d];
+  const int end_column = layout.super[s + 1];
+  int last = first;
+  while (last < num_rows_d && rows_d[last] < end_column) ++last;
+  return last;
 }
 
 int SupernodalCholesky::UpdateFromDescendant(const cholmod_factor& factor,
@@ -141,9 +188,7 @@ int SupernodalCholesky::UpdateFromDescendant(const cholmod_factor& factor,
   const int num_rows_d = layout.NumRows(d);
   const int num_columns_d = layout.NumColumns(d);
   const int* rows_d = layout.rows + layout.row_start[d];
-  const int end_column = layout.super[s + 1];
-  int last = first;
-  while (last < num_rows_d && rows_d[last] < end_column) ++last;
+  const int last = EndOfRowsIn(factor, d, first, s);
   // Rows of d in s's columns (the update's columns), and all of d's rows
   // from there on (its rows).
   const int num_inside = last - first;

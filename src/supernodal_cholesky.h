@@ -31,10 +31,25 @@ class SupernodalCholesky {
   // meaningless, as after cholmod_factorize with quick_return_if_not_posdef.
   // Returns −2, leaving `factor` untouched, when CHOLMOD cannot allocate
   // the numeric storage.
+  //
+  // After a success, a call with the same `lower` (same pattern, new
+  // values) into the same factor with the same δ recomputes only the
+  // supernodes whose columns of A changed and those that descendants so
+  // recomputed update; the others keep their blocks, which depend on
+  // nothing that changed. The hard-bound re-solves change a few
+  // coordinates (their rows and columns masked or restored), and about
+  // half of the factorisation's work is then skipped.
   int Factorize(const cholmod_sparse& lower, double delta,
                 cholmod_factor* factor, cholmod_common* common);
 
+  // Supernodes the last Factorize computed (all of them unless it reused
+  // the previous factor).
+  int num_recomputed_supernodes() const { return num_recomputed_; }
+
  private:
+  // Position just past the rows of supernode d, from position `first` of
+  // its row list on, that lie in supernode s's columns.
+  int EndOfRowsIn(const cholmod_factor& factor, int d, int first, int s) const;
   // Adds −L_d L_d(rows in s)ᵀ, for one descendant supernode d of s, to
   // supernode s's block. `first` is the position (in d's row list) of d's
   // first row in s's column range; returns the position just past them.
@@ -54,6 +69,15 @@ class SupernodalCholesky {
   std::vector<int> next_row_;
   // The dense update block C = L_d(rows ≥ s) L_d(rows in s)ᵀ.
   std::vector<double> update_;
+  // Per supernode, whether this factorisation recomputes it.
+  std::vector<char> recompute_;
+  int num_recomputed_ = 0;
+  // What the last successful factorisation was of: A's values (in
+  // `lower`'s order), δ, and the two objects, for the reuse above.
+  std::vector<double> last_values_;
+  double last_delta_ = 0.0;
+  const cholmod_sparse* last_lower_ = nullptr;
+  const cholmod_factor* last_factor_ = nullptr;
 };
 
 }  // namespace proxnlp::internal

@@ -120,6 +120,19 @@ class Fixture {
             static_cast<Eigen::Index>(factor.xsize)};
   }
 
+  // Rewrites lower's values from `dense`, whose nonzeros must lie in
+  // lower's pattern.
+  void SetValues(const Eigen::MatrixXd& dense) {
+    const int* starts = static_cast<const int*>(lower_->p);
+    const int* rows = static_cast<const int*>(lower_->i);
+    double* values = static_cast<double*>(lower_->x);
+    for (int j = 0; j < n_; ++j) {
+      for (int p = starts[j]; p < starts[j + 1]; ++p) {
+        values[p] = dense(rows[p], j);
+      }
+    }
+  }
+
   cholmod_sparse* lower() { return lower_; }
   cholmod_common* common() { return &common_; }
 
@@ -202,6 +215,81 @@ TEST(SupernodalCholesky, RejectsANotANumberEntry) {
   const int minor =
       cholesky.Factorize(*fixture.lower(), 0.0, factor, fixture.common());
   EXPECT_EQ(minor, 50);
+}
+
+// A coordinate fixed by the binding set: its row and column become the
+// identity's, as the minimizer's mask makes them.
+void Mask(int k, Eigen::MatrixXd* a) {
+  a->row(k).setZero();
+  a->col(k).setZero();
+  (*a)(k, k) = 1.0;
+}
+
+TEST(SupernodalCholesky, RecomputesOnlyWhatAMaskChangeReaches) {
+  Eigen::MatrixXd a = PoseGraphLikeMatrix(12, 5);
+  Fixture fixture(a);
+  cholmod_factor* ours = fixture.Analyze();
+  SupernodalCholesky cholesky;
+  ASSERT_EQ(cholesky.Factorize(*fixture.lower(), 0.0, ours, fixture.common()),
+            -1);
+  const int num_supernodes = static_cast<int>(ours->nsuper);
+  EXPECT_EQ(cholesky.num_recomputed_supernodes(), num_supernodes);
+
+  // The same values again: nothing to recompute, the same factor.
+  const Eigen::VectorXd before = Fixture::Values(*ours);
+  ASSERT_EQ(cholesky.Factorize(*fixture.lower(), 0.0, ours, fixture.common()),
+            -1);
+  EXPECT_EQ(cholesky.num_recomputed_supernodes(), 0);
+  EXPECT_EQ(Fixture::Values(*ours), before);
+
+  // Two coordinates masked, then one of them restored: each result is
+  // the factor of its own matrix, computed from fewer supernodes.
+  Eigen::MatrixXd masked = a;
+  Mask(3, &masked);
+  Mask(40, &masked);
+  Eigen::MatrixXd restored = a;
+  Mask(40, &restored);
+  for (const Eigen::MatrixXd* next : {&masked, &restored}) {
+    fixture.SetValues(*next);
+    ASSERT_EQ(cholesky.Factorize(*fixture.lower(), 0.0, ours, fixture.common()),
+              -1);
+    EXPECT_GT(cholesky.num_recomputed_supernodes(), 0);
+    EXPECT_LT(cholesky.num_recomputed_supernodes(), num_supernodes);
+    cholmod_factor* reference = fixture.Analyze();
+    ASSERT_TRUE(fixture.CholmodFactorize(0.0, reference));
+    const auto reference_values = Fixture::Values(*reference);
+    EXPECT_LE(
+        (Fixture::Values(*ours) - reference_values).lpNorm<Eigen::Infinity>(),
+        1e-12 * reference_values.lpNorm<Eigen::Infinity>());
+  }
+}
+
+TEST(SupernodalCholesky, RecomputesEverythingAfterAShiftChangeOrAFailure) {
+  const Eigen::MatrixXd a = PoseGraphLikeMatrix(8, 6);
+  Fixture fixture(a);
+  cholmod_factor* factor = fixture.Analyze();
+  SupernodalCholesky cholesky;
+  const int num_supernodes = static_cast<int>(factor->nsuper);
+  ASSERT_EQ(cholesky.Factorize(*fixture.lower(), 0.0, factor, fixture.common()),
+            -1);
+  ASSERT_EQ(cholesky.Factorize(*fixture.lower(), 1.0, factor, fixture.common()),
+            -1);
+  EXPECT_EQ(cholesky.num_recomputed_supernodes(), num_supernodes);
+
+  // A shift that makes A indefinite fails; the next factorisation, at the
+  // previous shift again, cannot reuse the half-overwritten blocks.
+  const double indefinite = -2.0 * a.diagonal().maxCoeff();
+  EXPECT_GE(cholesky.Factorize(*fixture.lower(), indefinite, factor,
+                               fixture.common()),
+            0);
+  ASSERT_EQ(cholesky.Factorize(*fixture.lower(), 1.0, factor, fixture.common()),
+            -1);
+  EXPECT_EQ(cholesky.num_recomputed_supernodes(), num_supernodes);
+  const Eigen::VectorXd b = Eigen::VectorXd::Ones(a.rows());
+  const Eigen::MatrixXd shifted =
+      a + Eigen::MatrixXd::Identity(a.rows(), a.cols());
+  EXPECT_LE((shifted * fixture.Solve(factor, b) - b).lpNorm<Eigen::Infinity>(),
+            1e-12);
 }
 
 }  // namespace
