@@ -75,9 +75,9 @@ DEFINE_double(height_band, 0.05,
               "parking-garage: each pose's height stays within this of its "
               "height in the file.");
 DEFINE_int32(repetitions, 1,
-             "Run each solve this many times (each in a fresh child) and "
-             "report the run of median wall time, to damp the noise of a "
-             "shared machine.");
+             "Run each solve this many times (each in a fresh child, the "
+             "solvers taking turns) and report the run of median wall time, "
+             "to damp the noise of a shared machine.");
 DEFINE_double(ceres_function_tolerance, 1e-6,
               "Ceres function_tolerance (Ceres's default is 1e-6).");
 DEFINE_double(proxnlp_function_tolerance, 1e-6,
@@ -218,20 +218,39 @@ void WithUnconstrainedProblem(const Dataset& dataset, Solve solve) {
   }
 }
 
-// Of --repetitions forked runs of `solve`, the one of median wall time (the
-// upper median for an even count); a failed child is reported at once.
-SolveRecord RunRepeated(const std::function<void(SolveRecord*)>& solve) {
+// Of --repetitions forked runs of each of `solves`, the one of median wall
+// time per solver (the upper median for an even count). The solvers take
+// turns within each round, so that every solver's runs sample the same
+// stretches of a shared machine's speed, which drifts over minutes (one
+// solver's five runs in a row and then the other's made the ratio swing
+// between 1.7 and 2.3 on parking-garage). A failed child is reported at
+// once, for its solver.
+std::vector<SolveRecord> RunInterleaved(
+    const std::vector<std::function<void(SolveRecord*)>>& solves) {
   const double kill_after = 3.0 * FLAGS_time_limit + 120.0;
-  std::vector<SolveRecord> records;
+  std::vector<std::vector<SolveRecord>> records(solves.size());
+  std::vector<bool> failed(solves.size(), false);
   for (int k = 0; k < std::max(1, FLAGS_repetitions); ++k) {
-    records.push_back(RunForked(solve, kill_after));
-    if (!records.back().child_ok) return records.back();
+    for (size_t i = 0; i < solves.size(); ++i) {
+      if (failed[i]) continue;
+      records[i].push_back(RunForked(solves[i], kill_after));
+      if (!records[i].back().child_ok) failed[i] = true;
+    }
   }
-  std::sort(records.begin(), records.end(),
-            [](const SolveRecord& a, const SolveRecord& b) {
-              return a.wall_time_in_seconds < b.wall_time_in_seconds;
-            });
-  return records[records.size() / 2];
+  std::vector<SolveRecord> medians;
+  for (size_t i = 0; i < solves.size(); ++i) {
+    std::vector<SolveRecord>& runs = records[i];
+    if (failed[i]) {
+      medians.push_back(runs.back());
+      continue;
+    }
+    std::sort(runs.begin(), runs.end(),
+              [](const SolveRecord& a, const SolveRecord& b) {
+                return a.wall_time_in_seconds < b.wall_time_in_seconds;
+              });
+    medians.push_back(runs[runs.size() / 2]);
+  }
+  return medians;
 }
 
 // --- Tables ------------------------------------------------------------------
@@ -271,16 +290,20 @@ void RunUnconstrained(const std::vector<std::string>& names) {
       std::printf("| %s | error: %s |\n", name.c_str(), error.c_str());
       continue;
     }
-    const SolveRecord ceres_record = RunRepeated([&](SolveRecord* record) {
-      WithUnconstrainedProblem(
-          dataset, [&](ceres::Problem* problem) { RunCeres(problem, record); });
-    });
-    const SolveRecord proxnlp_record = RunRepeated([&](SolveRecord* record) {
-      WithUnconstrainedProblem(dataset, [&](ceres::Problem* problem) {
-        Problem wrapped(problem);
-        RunProxnlp(&wrapped, record);
-      });
-    });
+    const std::vector<SolveRecord> records = RunInterleaved(
+        {[&](SolveRecord* record) {
+           WithUnconstrainedProblem(dataset, [&](ceres::Problem* problem) {
+             RunCeres(problem, record);
+           });
+         },
+         [&](SolveRecord* record) {
+           WithUnconstrainedProblem(dataset, [&](ceres::Problem* problem) {
+             Problem wrapped(problem);
+             RunProxnlp(&wrapped, record);
+           });
+         }});
+    const SolveRecord& ceres_record = records[0];
+    const SolveRecord& proxnlp_record = records[1];
     std::printf(
         "| %s | %d | %d | %s | %s | %+.2e | %.2f | %.2f |\n", name.c_str(),
         dataset.num_poses(), dataset.num_edges(), Cell(ceres_record).c_str(),
@@ -485,25 +508,35 @@ void RunConstrained(const std::vector<std::string>& names) {
       std::printf("| %s | no constrained variant |\n", name.c_str());
       continue;
     }
+    // The solvers that run, in turns (RunInterleaved), and where each
+    // record goes.
     SolveRecord ceres_record;
     SetStatus("skipped", &ceres_record);
+    SolveRecord proxnlp_record;
+    SolveRecord ipopt_record;
+    SetStatus(FLAGS_skip_ipopt ? "skipped" : "IPOPT not built", &ipopt_record);
+    std::vector<std::function<void(SolveRecord*)>> solves;
+    std::vector<SolveRecord*> targets;
     if (!FLAGS_skip_ceres) {
-      ceres_record = RunRepeated([&](SolveRecord* record) {
+      solves.push_back([&](SolveRecord* record) {
         WithUnconstrainedProblem(dataset, [&](ceres::Problem* problem) {
           RunCeres(problem, record);
         });
       });
+      targets.push_back(&ceres_record);
     }
-    const SolveRecord proxnlp_record = RunRepeated(
+    solves.push_back(
         [&](SolveRecord* record) { RunConstrainedProxnlp(dataset, record); });
-    SolveRecord ipopt_record;
-    SetStatus(FLAGS_skip_ipopt ? "skipped" : "IPOPT not built", &ipopt_record);
+    targets.push_back(&proxnlp_record);
 #ifdef PROXNLP_HAVE_IPOPT
     if (!FLAGS_skip_ipopt) {
-      ipopt_record = RunRepeated(
+      solves.push_back(
           [&](SolveRecord* record) { RunConstrainedIpopt(dataset, record); });
+      targets.push_back(&ipopt_record);
     }
 #endif
+    const std::vector<SolveRecord> records = RunInterleaved(solves);
+    for (size_t i = 0; i < records.size(); ++i) *targets[i] = records[i];
     const std::string description = ConstrainedPoseGraph(dataset).Describe();
     std::printf("| %s | %s | %.3f | %s | %.1e | %s | %.1e | %.2f | %.2f |\n",
                 name.c_str(), description.c_str(),
