@@ -37,8 +37,8 @@ class SupernodalCholesky {
   // supernodes whose columns of A changed and those that descendants so
   // recomputed update; the others keep their blocks, which depend on
   // nothing that changed. The hard-bound re-solves change a few
-  // coordinates (their rows and columns masked or restored), and about
-  // half of the factorisation's work is then skipped.
+  // coordinates (their rows and columns masked or restored); on
+  // parking-garage a third to a half of the supernodes are then skipped.
   int Factorize(const cholmod_sparse& lower, double delta,
                 cholmod_factor* factor, cholmod_common* common);
 
