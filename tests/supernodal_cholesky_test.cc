@@ -143,6 +143,15 @@ class Fixture {
   std::vector<cholmod_factor*> factors_;
 };
 
+// Our factor against CHOLMOD's of the same matrix, entry by entry.
+void ExpectSameFactor(const cholmod_factor& ours,
+                      const cholmod_factor& reference) {
+  const auto reference_values = Fixture::Values(reference);
+  EXPECT_LE(
+      (Fixture::Values(ours) - reference_values).lpNorm<Eigen::Infinity>(),
+      1e-12 * reference_values.lpNorm<Eigen::Infinity>());
+}
+
 TEST(SupernodalCholesky, MatchesCholmodsFactorAndSolves) {
   const Eigen::MatrixXd a = PoseGraphLikeMatrix(12, 1);
   Fixture fixture(a);
@@ -157,10 +166,7 @@ TEST(SupernodalCholesky, MatchesCholmodsFactorAndSolves) {
             -1);
   EXPECT_EQ(ours->minor, ours->n);
   ASSERT_TRUE(fixture.CholmodFactorize(delta, reference));
-  const auto our_values = Fixture::Values(*ours);
-  const auto reference_values = Fixture::Values(*reference);
-  EXPECT_LE((our_values - reference_values).lpNorm<Eigen::Infinity>(),
-            1e-12 * reference_values.lpNorm<Eigen::Infinity>());
+  ExpectSameFactor(*ours, *reference);
 
   Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(a.rows(), -1.0, 2.0);
   const Eigen::MatrixXd shifted =
@@ -257,10 +263,7 @@ TEST(SupernodalCholesky, RecomputesOnlyWhatAMaskChangeReaches) {
     EXPECT_LT(cholesky.num_recomputed_supernodes(), num_supernodes);
     cholmod_factor* reference = fixture.Analyze();
     ASSERT_TRUE(fixture.CholmodFactorize(0.0, reference));
-    const auto reference_values = Fixture::Values(*reference);
-    EXPECT_LE(
-        (Fixture::Values(*ours) - reference_values).lpNorm<Eigen::Infinity>(),
-        1e-12 * reference_values.lpNorm<Eigen::Infinity>());
+    ExpectSameFactor(*ours, *reference);
   }
 }
 
