@@ -86,6 +86,15 @@ int SupernodalCholesky::Factorize(const cholmod_sparse& lower, double delta,
                                   last_values_.begin() + begin);
     }
   }
+  // Puts supernode d in the list of the supernode that owns its next row,
+  // next_row_[d], if it has one: that supernode is the next d updates.
+  auto wait_for_next_row = [&](int d) {
+    if (next_row_[d] >= layout.NumRows(d)) return;
+    const int target =
+        column_supernode_[layout.rows[layout.row_start[d] + next_row_[d]]];
+    pending_next_[d] = pending_head_[target];
+    pending_head_[target] = d;
+  };
   // Until this factorisation succeeds, the blocks are not reusable.
   last_factor_ = nullptr;
   num_recomputed_ = 0;
@@ -123,22 +132,14 @@ int SupernodalCholesky::Factorize(const cholmod_sparse& lower, double delta,
       next_row_[d] = recompute_[s]
                          ? UpdateFromDescendant(*factor, d, next_row_[d], s)
                          : EndOfRowsIn(*factor, d, next_row_[d], s);
-      if (next_row_[d] < layout.NumRows(d)) {
-        const int target =
-            column_supernode_[layout.rows[layout.row_start[d] + next_row_[d]]];
-        pending_next_[d] = pending_head_[target];
-        pending_head_[target] = d;
-      }
+      wait_for_next_row(d);
       d = next_in_list;
     }
 
+    // s's first row below its own columns.
+    next_row_[s] = num_columns;
     if (!recompute_[s]) {
-      if (num_rows > num_columns) {
-        next_row_[s] = num_columns;
-        const int target = column_supernode_[rows[num_columns]];
-        pending_next_[s] = pending_head_[target];
-        pending_head_[target] = s;
-      }
+      wait_for_next_row(s);
       continue;
     }
     // L_ss = chol(block's top), L_rest = rest · L_ss⁻ᵀ.
@@ -157,11 +158,8 @@ int SupernodalCholesky::Factorize(const cholmod_sparse& lower, double delta,
       const double one = 1.0;
       dtrsm_("R", "L", "T", "N", &num_below, &num_columns, &one, block,
              &num_rows, block + num_columns, &num_rows);
-      next_row_[s] = num_columns;
-      const int target = column_supernode_[rows[num_columns]];
-      pending_next_[s] = pending_head_[target];
-      pending_head_[target] = s;
     }
+    wait_for_next_row(s);
   }
   factor->minor = static_cast<size_t>(n);
   last_values_.assign(a_values, a_values + nnz);
