@@ -1368,12 +1368,14 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
       Converge("Primal and dual infeasibility below tolerance.", row);
       break;
     }
-    // Ceres's rule, where it means the same: with no constraint row the
-    // cost is the merit. Only full steps count, since a step the line
-    // search cut short changes the cost little for another reason.
+    // Ceres's rule, where it means the same: with no constraint row, or
+    // only hard bounds (every iterate in the box, no penalty), the cost is
+    // the merit. Only full steps count, since a step the line search cut
+    // short changes the cost little for another reason.
     const double cost = evaluator_->cost();
     const double cost_change = std::abs(previous_cost - cost);
-    if (m_ == 0 && options_.function_tolerance > 0.0 && iteration > 0 &&
+    if ((m_ == 0 || only_hard_bound_rows_) &&
+        options_.function_tolerance > 0.0 && iteration > 0 &&
         step.step_size == 1.0 &&
         cost_change <= options_.function_tolerance * std::abs(previous_cost)) {
       const double relative_change =

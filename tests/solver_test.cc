@@ -611,15 +611,67 @@ TEST(SolverTest, FunctionToleranceStopsUnconstrainedSolvesLikeCeres) {
   EXPECT_GT(summary.dual_infeasibility, TightOptions().dual_tolerance);
 }
 
-TEST(SolverTest, FunctionToleranceIsIgnoredWithConstraintRows) {
-  // With a parameter bound the problem has a constraint row: only the KKT
-  // test may end the solve.
+TEST(SolverTest, FunctionToleranceStopsBoundedSolvesLikeCeres) {
+  // With hard parameter bounds every iterate lies in the box and the merit
+  // is the cost, so Ceres's rule means what it means in ceres::Solve with
+  // the same bound. The bound m ≤ 0.25 cuts the unconstrained fit
+  // (m ≈ 0.3) and is active at the solution.
+  constexpr double kUpper = 0.25;
+  double m_tight = 0.0, c_tight = 0.0;
+  ceres::Problem tight_problem;
+  BuildCurveFit(&m_tight, &c_tight, &tight_problem);
+  tight_problem.SetParameterUpperBound(&m_tight, 0, kUpper);
+  Problem tight(&tight_problem);
+  Solver::Summary tight_summary;
+  Solve(TightOptions(), &tight, &tight_summary);
+  ASSERT_EQ(tight_summary.termination_type, TerminationType::CONVERGENCE)
+      << tight_summary.FullReport();
+  ASSERT_EQ(m_tight, kUpper);
+
+  double m_ceres = 0.0, c_ceres = 0.0;
+  ceres::Problem ceres_problem;
+  BuildCurveFit(&m_ceres, &c_ceres, &ceres_problem);
+  ceres_problem.SetParameterUpperBound(&m_ceres, 0, kUpper);
+  ceres::Solver::Options ceres_options;
+  ceres_options.linear_solver_type = ceres::DENSE_QR;
+  ceres::Solver::Summary ceres_summary;
+  ceres::Solve(ceres_options, &ceres_problem, &ceres_summary);
+  ASSERT_TRUE(ceres_summary.IsSolutionUsable()) << ceres_summary.FullReport();
+
+  double m = 0.0, c = 0.0;
+  ceres::Problem borrowed;
+  BuildCurveFit(&m, &c, &borrowed);
+  borrowed.SetParameterUpperBound(&m, 0, kUpper);
+  Problem problem(&borrowed);
+  Solver::Options options = TightOptions();
+  options.function_tolerance = ceres_options.function_tolerance;
+  Solver::Summary summary;
+  Solve(options, &problem, &summary);
+  ASSERT_EQ(summary.termination_type, TerminationType::CONVERGENCE)
+      << summary.FullReport();
+  EXPECT_THAT(summary.message, HasSubstr("Function tolerance"));
+  EXPECT_LT(summary.num_iterations, tight_summary.num_iterations);
+  EXPECT_EQ(m, kUpper);
+  EXPECT_NEAR(summary.final_cost, tight_summary.final_cost,
+              1e-6 * tight_summary.final_cost);
+  // ceres::Solve stops on the same rule at 3.348, 0.4% above the minimum
+  // 3.334 (a step of 7.8e-7 relative decrease, against the bound).
+  EXPECT_LE(summary.final_cost, ceres_summary.final_cost)
+      << ceres_summary.FullReport();
+  EXPECT_GT(summary.dual_infeasibility, TightOptions().dual_tolerance);
+}
+
+TEST(SolverTest, FunctionToleranceIsIgnoredWithAugmentedLagrangianRows) {
+  // A bound kept as an augmented-Lagrangian row (hard_parameter_bounds
+  // off) puts a penalty in the merit, and iterates may leave the box: only
+  // the KKT test may end the solve.
   double m = 0.0, c = 0.0;
   ceres::Problem borrowed;
   BuildCurveFit(&m, &c, &borrowed);
   borrowed.SetParameterUpperBound(&m, 0, 10.0);
   Problem problem(&borrowed);
   Solver::Options options = TightOptions();
+  options.hard_parameter_bounds = false;
   options.function_tolerance = 1e-2;
   Solver::Summary summary;
   Solve(options, &problem, &summary);

@@ -81,8 +81,9 @@ DEFINE_int32(repetitions, 1,
 DEFINE_double(ceres_function_tolerance, 1e-6,
               "Ceres function_tolerance (Ceres's default is 1e-6).");
 DEFINE_double(proxnlp_function_tolerance, 1e-6,
-              "proxnlp function_tolerance: on the unconstrained problems the "
-              "same stopping rule as Ceres's (0 disables it).");
+              "proxnlp function_tolerance: on the unconstrained problems and "
+              "parking-garage's height bounds the same stopping rule as "
+              "Ceres's (0 disables it; sphere2500's equalities ignore it).");
 DEFINE_bool(progress, false, "Print the solvers' per-iteration output.");
 DEFINE_bool(skip_ceres, false, "Constrained mode: skip the Ceres reference.");
 DEFINE_bool(skip_ipopt, false, "Constrained mode: skip IPOPT.");

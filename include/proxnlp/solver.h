@@ -33,13 +33,14 @@ struct Solver {
     /// space) is at most this, and the primal quantities are at most
     /// primal_tolerance.
     double dual_tolerance = 1e-6;
-    /// Ceres's function tolerance, for problems without any constraint row
-    /// (no constraint blocks and no parameter bounds): converged when a full
-    /// Newton step changes the cost by at most this fraction of it,
-    /// |ΔF| ≤ function_tolerance · |F|, as ceres::Solve decides. 0 (the
-    /// default) disables it: then only the dual tolerance ends the solve.
-    /// Ignored when the problem has constraint rows, where a stalled
-    /// objective does not imply a KKT point.
+    /// Ceres's function tolerance, for problems without constraint blocks
+    /// (parameter bounds allowed when hard_parameter_bounds is on):
+    /// converged when a full Newton step changes the cost by at most this
+    /// fraction of it, |ΔF| ≤ function_tolerance · |F|, as ceres::Solve
+    /// decides. 0 (the default) disables it: then only the dual tolerance
+    /// ends the solve. Ignored with constraint blocks or with bounds as
+    /// augmented-Lagrangian rows, where the iterates may be infeasible and
+    /// a stalled objective does not imply a KKT point.
     double function_tolerance = 0.0;
     /// Objective scaling, as IPOPT's nlp_scaling_max_gradient: when the
     /// problem has constraint rows and ‖∇F(x₀)‖∞ exceeds this, the solver
