@@ -19,7 +19,9 @@ LineSearchResult ArmijoBacktracking(const LineSearchOptions& options,
       10.0 * std::numeric_limits<double>::epsilon() * std::abs(phi0);
   double alpha = 1.0;
   double previous_alpha = -1.0, previous_phi = 0.0;
-  bool bent = false;
+  int bends = 0;
+  // φ(1) before the last bend: the next bend is tried only below it.
+  double value_before_bend = std::numeric_limits<double>::infinity();
   for (;;) {
     ++result.num_evaluations;
     const double value = phi(alpha);
@@ -31,10 +33,12 @@ LineSearchResult ArmijoBacktracking(const LineSearchOptions& options,
       return result;
     }
     if (alpha <= options.min_step_size) return result;
-    if (finite && !bent && alpha == 1.0 && bend && bend()) {
+    if (finite && alpha == 1.0 && bends < options.max_bends &&
+        value < value_before_bend && bend && bend()) {
       // The same full step on the new path; the rejected value belongs to
       // the old one and carries no model information.
-      bent = true;
+      ++bends;
+      value_before_bend = value;
       continue;
     }
     double interpolated = -1.0;

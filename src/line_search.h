@@ -12,6 +12,8 @@ struct LineSearchOptions {
   double min_contraction = 0.1;
   double max_contraction = 0.5;
   double min_step_size = 1e-12;
+  // How often the search may bend its path (see ArmijoBacktracking).
+  int max_bends = 1;
 };
 
 struct LineSearchResult {
@@ -38,8 +40,9 @@ struct LineSearchResult {
 // When the full step α = 1 is finite but fails the test and `bend` is
 // given, bend() may change the path φ follows, keeping φ(0) and φ'(0) (a
 // second-order correction); if it returns true, α = 1 is tried again on the
-// new path and the backtracking continues along it. bend is called at most
-// once.
+// new path and the backtracking continues along it. A full step that fails
+// on a bent path may be bent again, up to max_bends bends in all, while
+// each bend lowered φ(1): one that did not is the path's last.
 LineSearchResult ArmijoBacktracking(
     const LineSearchOptions& options, double phi0, double dphi0,
     double reference_value, const std::function<double(double)>& phi,

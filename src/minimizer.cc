@@ -8,6 +8,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <utility>
 
 #include "bound_projection.h"
 #include "constraint_projector.h"
@@ -1145,11 +1146,20 @@ bool PdalMinimizer::SearchAlongStep(KktSolver* kkt, const Vector& c,
   std::function<bool()> bend;
   if (options_.line_search_second_order_correction && m_ > 0 &&
       !projector_.has_penalties() && projector_.dense_blocks().empty()) {
+    // Each bend adds the correction of the error left at the last corrected
+    // full step, as IPOPT's repeated second-order corrections do.
     bend = [&] {
-      if (!ComputeSecondOrderCorrection(kkt, c, c_trial, dx, &correction,
-                                        &correction_dlambda)) {
-        correction.resize(0);
+      Vector more, more_dlambda;
+      if (!ComputeSecondOrderCorrection(kkt, c, c_trial, dx, &more,
+                                        &more_dlambda)) {
         return false;
+      }
+      if (correction.size() == 0) {
+        correction = std::move(more);
+        correction_dlambda = std::move(more_dlambda);
+      } else {
+        correction += more;
+        correction_dlambda += more_dlambda;
       }
       return true;
     };
@@ -1159,6 +1169,7 @@ bool PdalMinimizer::SearchAlongStep(KktSolver* kkt, const Vector& c,
   line_search_options.min_contraction = options_.line_search_min_contraction;
   line_search_options.max_contraction = options_.line_search_max_contraction;
   line_search_options.min_step_size = options_.min_step_size;
+  line_search_options.max_bends = options_.max_num_second_order_corrections;
   // Nonmonotone test (Grippo, Lampariello and Lucidi): compare with the
   // largest merit of the last few iterations of this subproblem, so that
   // full Newton steps along curved constraints are not cut short.

@@ -189,6 +189,8 @@ bool Solver::Options::IsValid(std::string* error) const {
                      line_search_min_contraction);
   check.NonNegative("line_search_nonmonotone_memory",
                     line_search_nonmonotone_memory);
+  check.AtLeast("max_num_second_order_corrections",
+                max_num_second_order_corrections, 1);
   // A step is at most 1, so a minimum of 1 or more would never backtrack.
   check.InOpenInterval("min_step_size", min_step_size, 0.0, 1.0);
 

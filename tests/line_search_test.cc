@@ -133,6 +133,62 @@ TEST(ArmijoBacktracking, RetriesTheFullStepOnTheBentPath) {
   EXPECT_EQ(trials, (std::vector<double>{1.0, 1.0}));
 }
 
+// φ(α) on a path bent `bends` times: φ(0) = 1 and φ'(0) = −20 on every
+// path; φ(1) = 81, 9, 1 for 0, 1, 2 bends and −1 from three on.
+double BentPath(int bends, double alpha) {
+  const double full = bends == 0 ? 81.0 : bends == 1 ? 9.0 : bends == 2 ? 1.0
+                                                                        : -1.0;
+  // The quadratic through φ(0), φ'(0) and φ(1).
+  return 1.0 - 20.0 * alpha + (full + 19.0) * alpha * alpha;
+}
+
+TEST(ArmijoBacktracking, BendsAgainWhileEachBendLowersTheFullStep) {
+  // φ(1) falls with each bend and passes after three; max_bends = 2 stops
+  // at the second and backtracks along it, max_bends = 3 takes α = 1.
+  for (int max_bends : {1, 2, 3}) {
+    LineSearchOptions options;
+    options.max_bends = max_bends;
+    int bends = 0;
+    std::vector<double> trials;
+    const LineSearchResult result = ArmijoBacktracking(
+        options, 1.0, -20.0, -kInfinity,
+        [&](double alpha) {
+          trials.push_back(alpha);
+          return BentPath(bends, alpha);
+        },
+        [&] {
+          ++bends;
+          return true;
+        });
+    EXPECT_EQ(bends, max_bends);
+    ASSERT_GE(trials.size(), static_cast<size_t>(max_bends + 1));
+    for (int i = 0; i <= max_bends; ++i) EXPECT_EQ(trials[i], 1.0);
+    if (max_bends == 3) {
+      EXPECT_EQ(result.step_size, 1.0);
+      EXPECT_EQ(result.num_evaluations, 4);
+    } else {
+      EXPECT_LT(result.step_size, 1.0);
+      EXPECT_GT(result.step_size, 0.0);
+    }
+  }
+}
+
+TEST(ArmijoBacktracking, StopsBendingWhenABendDoesNotLowerTheFullStep) {
+  // The second path is worse at α = 1 than the first: no third bend.
+  LineSearchOptions options;
+  options.max_bends = 4;
+  int bends = 0;
+  const LineSearchResult result = ArmijoBacktracking(
+      options, 1.0, -20.0, -kInfinity,
+      [&](double alpha) { return BentPath(bends == 2 ? 0 : bends, alpha); },
+      [&] {
+        ++bends;
+        return true;
+      });
+  EXPECT_EQ(bends, 2);
+  EXPECT_LT(result.step_size, 1.0);
+}
+
 TEST(ArmijoBacktracking, BacktracksAsBeforeWhenTheBendIsDeclined) {
   // A bend that declines leaves the straight search as it was: the same
   // trials as without one, and it is asked once.

@@ -181,6 +181,14 @@ struct Solver {
     /// at α = 1. The path has the step's slope at α = 0. It is skipped when
     /// d is longer than dx.
     bool line_search_second_order_correction = true;
+    /// With line_search_second_order_correction: a full step that still
+    /// fails on the corrected path is corrected again from the constraint
+    /// error left there, up to this many corrections in all (≥ 1), while
+    /// each lowers the merit at α = 1 (IPOPT's max_soc, whose default is 4).
+    /// Each costs one solve with the step's factorisation. Measured
+    /// (docs/algorithm.md, "The line search"): 2 instead of 1 halves the
+    /// swing-up's iterations from N = 200 knots on.
+    int max_num_second_order_corrections = 2;
     /// Below this step length the line search gives up and takes the step
     /// (the merit is then assumed flat to rounding).
     double min_step_size = 1e-12;
