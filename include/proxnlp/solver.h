@@ -186,8 +186,9 @@ struct Solver {
     /// error left there, up to this many corrections in all (≥ 1), while
     /// each lowers the merit at α = 1 (IPOPT's max_soc, whose default is 4).
     /// Each costs one solve with the step's factorisation. Measured
-    /// (docs/algorithm.md, "The line search"): 2 instead of 1 halves the
-    /// swing-up's iterations from N = 200 knots on.
+    /// (docs/algorithm.md, "The line search"): 2 instead of 1 cut the
+    /// double-pendulum swing-up's iterations, summed over eight horizons of
+    /// 100 to 1000 knots, from 7030 to 3326.
     int max_num_second_order_corrections = 2;
     /// Below this step length the line search gives up and takes the step
     /// (the merit is then assumed flat to rounding).
