@@ -581,33 +581,42 @@ TEST(SolverTest, UnconstrainedCurveFitMatchesCeres) {
   EXPECT_NEAR(c, 0.1, 0.1);
 }
 
+// The curve fit solved by proxnlp, with m ≤ upper_bound on m when that is
+// finite; m and c are the solution.
+Solver::Summary SolveCurveFit(const Solver::Options& options,
+                              double upper_bound, double* m, double* c) {
+  *m = 0.0;
+  *c = 0.0;
+  ceres::Problem borrowed;
+  BuildCurveFit(m, c, &borrowed);
+  if (std::isfinite(upper_bound)) {
+    borrowed.SetParameterUpperBound(m, 0, upper_bound);
+  }
+  Problem problem(&borrowed);
+  Solver::Summary summary;
+  Solve(options, &problem, &summary);
+  return summary;
+}
+
 TEST(SolverTest, FunctionToleranceStopsUnconstrainedSolvesLikeCeres) {
   // Ceres's own rule and tolerance on the same problem: both stop on
   // |Δcost| ≤ 1e-6 cost, so both final costs are within ~1e-6 of the
   // tightly converged one, and proxnlp needs fewer iterations than with
   // the dual tolerance alone.
-  double m_tight = 0.0, c_tight = 0.0;
-  ceres::Problem tight_problem;
-  BuildCurveFit(&m_tight, &c_tight, &tight_problem);
-  Problem tight(&tight_problem);
-  Solver::Summary tight_summary;
-  Solve(TightOptions(), &tight, &tight_summary);
-  ASSERT_EQ(tight_summary.termination_type, TerminationType::CONVERGENCE);
+  constexpr double kNoBound = std::numeric_limits<double>::infinity();
+  double m, c;
+  const Solver::Summary tight =
+      SolveCurveFit(TightOptions(), kNoBound, &m, &c);
+  ASSERT_EQ(tight.termination_type, TerminationType::CONVERGENCE);
 
-  double m = 0.0, c = 0.0;
-  ceres::Problem borrowed;
-  BuildCurveFit(&m, &c, &borrowed);
-  Problem problem(&borrowed);
   Solver::Options options = TightOptions();
   options.function_tolerance = 1e-6;
-  Solver::Summary summary;
-  Solve(options, &problem, &summary);
+  const Solver::Summary summary = SolveCurveFit(options, kNoBound, &m, &c);
   ASSERT_EQ(summary.termination_type, TerminationType::CONVERGENCE)
       << summary.FullReport();
   EXPECT_THAT(summary.message, HasSubstr("Function tolerance"));
-  EXPECT_LT(summary.num_iterations, tight_summary.num_iterations);
-  EXPECT_NEAR(summary.final_cost, tight_summary.final_cost,
-              1e-6 * tight_summary.final_cost);
+  EXPECT_LT(summary.num_iterations, tight.num_iterations);
+  EXPECT_NEAR(summary.final_cost, tight.final_cost, 1e-6 * tight.final_cost);
   EXPECT_GT(summary.dual_infeasibility, TightOptions().dual_tolerance);
 }
 
@@ -617,16 +626,11 @@ TEST(SolverTest, FunctionToleranceStopsBoundedSolvesLikeCeres) {
   // the same bound. The bound m ≤ 0.25 cuts the unconstrained fit
   // (m ≈ 0.3) and is active at the solution.
   constexpr double kUpper = 0.25;
-  double m_tight = 0.0, c_tight = 0.0;
-  ceres::Problem tight_problem;
-  BuildCurveFit(&m_tight, &c_tight, &tight_problem);
-  tight_problem.SetParameterUpperBound(&m_tight, 0, kUpper);
-  Problem tight(&tight_problem);
-  Solver::Summary tight_summary;
-  Solve(TightOptions(), &tight, &tight_summary);
-  ASSERT_EQ(tight_summary.termination_type, TerminationType::CONVERGENCE)
-      << tight_summary.FullReport();
-  ASSERT_EQ(m_tight, kUpper);
+  double m, c;
+  const Solver::Summary tight = SolveCurveFit(TightOptions(), kUpper, &m, &c);
+  ASSERT_EQ(tight.termination_type, TerminationType::CONVERGENCE)
+      << tight.FullReport();
+  ASSERT_EQ(m, kUpper);
 
   double m_ceres = 0.0, c_ceres = 0.0;
   ceres::Problem ceres_problem;
@@ -638,22 +642,15 @@ TEST(SolverTest, FunctionToleranceStopsBoundedSolvesLikeCeres) {
   ceres::Solve(ceres_options, &ceres_problem, &ceres_summary);
   ASSERT_TRUE(ceres_summary.IsSolutionUsable()) << ceres_summary.FullReport();
 
-  double m = 0.0, c = 0.0;
-  ceres::Problem borrowed;
-  BuildCurveFit(&m, &c, &borrowed);
-  borrowed.SetParameterUpperBound(&m, 0, kUpper);
-  Problem problem(&borrowed);
   Solver::Options options = TightOptions();
   options.function_tolerance = ceres_options.function_tolerance;
-  Solver::Summary summary;
-  Solve(options, &problem, &summary);
+  const Solver::Summary summary = SolveCurveFit(options, kUpper, &m, &c);
   ASSERT_EQ(summary.termination_type, TerminationType::CONVERGENCE)
       << summary.FullReport();
   EXPECT_THAT(summary.message, HasSubstr("Function tolerance"));
-  EXPECT_LT(summary.num_iterations, tight_summary.num_iterations);
+  EXPECT_LT(summary.num_iterations, tight.num_iterations);
   EXPECT_EQ(m, kUpper);
-  EXPECT_NEAR(summary.final_cost, tight_summary.final_cost,
-              1e-6 * tight_summary.final_cost);
+  EXPECT_NEAR(summary.final_cost, tight.final_cost, 1e-6 * tight.final_cost);
   // ceres::Solve stops on the same rule at 3.348, 0.4% above the minimum
   // 3.334 (a step of 7.8e-7 relative decrease, against the bound).
   EXPECT_LE(summary.final_cost, ceres_summary.final_cost)
@@ -665,16 +662,11 @@ TEST(SolverTest, FunctionToleranceIsIgnoredWithAugmentedLagrangianRows) {
   // A bound kept as an augmented-Lagrangian row (hard_parameter_bounds
   // off) puts a penalty in the merit, and iterates may leave the box: only
   // the KKT test may end the solve.
-  double m = 0.0, c = 0.0;
-  ceres::Problem borrowed;
-  BuildCurveFit(&m, &c, &borrowed);
-  borrowed.SetParameterUpperBound(&m, 0, 10.0);
-  Problem problem(&borrowed);
   Solver::Options options = TightOptions();
   options.hard_parameter_bounds = false;
   options.function_tolerance = 1e-2;
-  Solver::Summary summary;
-  Solve(options, &problem, &summary);
+  double m, c;
+  const Solver::Summary summary = SolveCurveFit(options, 10.0, &m, &c);
   ASSERT_EQ(summary.termination_type, TerminationType::CONVERGENCE)
       << summary.FullReport();
   EXPECT_THAT(summary.message, ::testing::Not(HasSubstr("Function")));
