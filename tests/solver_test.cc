@@ -836,6 +836,56 @@ TEST(SolverTest, SecondOrderCorrectionTakesFullStepsAlongACurvedConstraint) {
   }
 }
 
+// (x₀ − 2)² + x₁² on the curve x₁ = exp(3x₀), whose third and higher
+// derivatives are large: x₀* solves 3x₁² = 2 − x₀ with x₁ = exp(3x₀), and
+// λ* = −2x₁* (∂c/∂x₁ = 1).
+struct ShiftedParaboloid {
+  template <typename T>
+  bool operator()(const T* x, T* value) const {
+    value[0] = (x[0] - T(2.0)) * (x[0] - T(2.0)) + x[1] * x[1];
+    return true;
+  }
+};
+struct SteepExponential {
+  template <typename T>
+  bool operator()(const T* x, T* value) const {
+    value[0] = x[1] - exp(T(3.0) * x[0]);
+    return true;
+  }
+};
+
+TEST(SolverTest, RepeatedSecondOrderCorrectionsFollowAStronglyCurvedConstraint) {
+  // One correction cancels the constraint's second-order error along the
+  // step and leaves the rest, which 1/μ = 10⁶ magnifies: the search cuts
+  // most steps. A second one, from the error left at the corrected point,
+  // lets far more full steps through (82 → 29 iterations when written).
+  int iterations[2] = {0, 0};
+  for (int corrections : {1, 2}) {
+    double x[2] = {1.0, std::exp(3.0)};
+    Problem problem;
+    problem.AddObjectiveTerm(
+        new AutoDiffFunction<ShiftedParaboloid, 1, 2>(new ShiftedParaboloid),
+        x);
+    const ConstraintBlockId curve = problem.AddEqualityConstraintBlock(
+        new AutoDiffFunction<SteepExponential, 1, 2>(new SteepExponential), x);
+    Solver::Options options = TightOptions();
+    options.max_num_second_order_corrections = corrections;
+    options.line_search_nonmonotone_memory = 0;
+    options.mu_init = 1e-6;
+    options.max_num_iterations = 200;
+    Solver::Summary summary;
+    Solve(options, &problem, &summary);
+    ASSERT_EQ(summary.termination_type, TerminationType::CONVERGENCE)
+        << summary.FullReport();
+    EXPECT_NEAR(x[1], std::exp(3.0 * x[0]), 1e-8);
+    EXPECT_NEAR(3.0 * x[1] * x[1], 2.0 - x[0], 1e-7);
+    EXPECT_NEAR(x[0], -0.062453, 1e-6);
+    EXPECT_NEAR(problem.GetMultipliers(curve)[0], -2.0 * x[1], 1e-6);
+    iterations[corrections - 1] = summary.num_iterations;
+  }
+  EXPECT_LT(2 * iterations[1], iterations[0]);
+}
+
 // --- Poses with quaternion blocks and equality constraints -------------------
 
 // Relative-pose error between poses a and b (positions p, unit quaternions q
