@@ -798,6 +798,17 @@ struct UnitCircle {
   }
 };
 
+// A small μ (a stiff penalty) and the monotone Armijo test: every step the
+// curvature of the constraints spoils is cut, which is what the
+// second-order correction tests measure.
+Solver::Options StiffMonotoneOptions(int max_num_iterations) {
+  Solver::Options options = TightOptions();
+  options.line_search_nonmonotone_memory = 0;
+  options.mu_init = 1e-6;
+  options.max_num_iterations = max_num_iterations;
+  return options;
+}
+
 TEST(SolverTest, SecondOrderCorrectionTakesFullStepsAlongACurvedConstraint) {
   // With a small μ and the monotone test the straight search cuts nearly
   // every step and crawls; the corrected path takes full steps near x*.
@@ -808,11 +819,8 @@ TEST(SolverTest, SecondOrderCorrectionTakesFullStepsAlongACurvedConstraint) {
         new AutoDiffFunction<MaratosObjective, 1, 2>(new MaratosObjective), x);
     const ConstraintBlockId circle = problem.AddEqualityConstraintBlock(
         new AutoDiffFunction<UnitCircle, 1, 2>(new UnitCircle), x);
-    Solver::Options options = TightOptions();
+    Solver::Options options = StiffMonotoneOptions(50);
     options.line_search_second_order_correction = correction;
-    options.line_search_nonmonotone_memory = 0;
-    options.mu_init = 1e-6;
-    options.max_num_iterations = 50;
     Solver::Summary summary;
     Solve(options, &problem, &summary);
     int cut_steps = 0;
@@ -868,11 +876,8 @@ TEST(SolverTest, RepeatedSecondOrderCorrectionsFollowAStronglyCurvedConstraint) 
         x);
     const ConstraintBlockId curve = problem.AddEqualityConstraintBlock(
         new AutoDiffFunction<SteepExponential, 1, 2>(new SteepExponential), x);
-    Solver::Options options = TightOptions();
+    Solver::Options options = StiffMonotoneOptions(200);
     options.max_num_second_order_corrections = corrections;
-    options.line_search_nonmonotone_memory = 0;
-    options.mu_init = 1e-6;
-    options.max_num_iterations = 200;
     Solver::Summary summary;
     Solve(options, &problem, &summary);
     ASSERT_EQ(summary.termination_type, TerminationType::CONVERGENCE)
