@@ -129,7 +129,7 @@ class PdalMinimizer {
   // Newton step is scale-invariant), and with penalty blocks it would
   // change the problem (s F + h ≠ s (F + h)), so it is applied to neither.
   bool ScaleObjective(std::string* error) {
-    const double max_gradient = options_.objective_scaling_max_gradient;
+    const double max_gradient = options_.expert.objective_scaling_max_gradient;
     if (max_gradient <= 0.0 || m_ == 0 || projector_.has_penalties()) {
       return true;
     }
@@ -152,7 +152,7 @@ class PdalMinimizer {
   // the whole penalty, and the line search crawls along its curvature
   // (TP 109).
   bool ScaleConstraints(std::string* error) {
-    const double max_gradient = options_.constraint_scaling_max_gradient;
+    const double max_gradient = options_.expert.constraint_scaling_max_gradient;
     if (max_gradient <= 0.0 || m_ == 0) return true;
     Vector row_gradient = Vector::Zero(m_);
     const Evaluator::SparseMatrix& jacobian = evaluator_->jacobian();
@@ -258,9 +258,9 @@ class PdalMinimizer {
   }
 
   void ResetTolerances() {
-    eta_ = std::max(options_.eta_init * std::pow(mu_, 0.1),
+    eta_ = std::max(options_.expert.eta_init * std::pow(mu_, 0.1),
                     options_.primal_tolerance);
-    omega_ = std::max(options_.omega_init * mu_, ScaledDualTolerance());
+    omega_ = std::max(options_.expert.omega_init * mu_, ScaledDualTolerance());
   }
 
   // Appends the log row of the current iterate and updates the summary.
@@ -629,17 +629,17 @@ bool PdalMinimizer::UpdateOuterLoop(const Vector& c, double violation,
     if (progress <= eta_) {
       lambda_e_ = lambda_plus_;
       lambda_ = lambda_plus_;
-      eta_ = std::max(eta_ * std::pow(mu_, options_.eta_exponent),
+      eta_ = std::max(eta_ * std::pow(mu_, options_.expert.eta_exponent),
                       options_.primal_tolerance);
-      omega_ = std::max(omega_ * std::pow(mu_, options_.omega_exponent),
+      omega_ = std::max(omega_ * std::pow(mu_, options_.expert.omega_exponent),
                         ScaledDualTolerance());
       x_e_ = x_;
       // With μ fixed the multiplier iteration converges only linearly, at
       // a rate proportional to μ; shrinking μ on success too makes it
       // superlinear (HS71: 14 → 10 iterations; docs/benchmarks.md).
-      mu_ = std::max(mu_ * options_.mu_success_factor, options_.mu_min);
+      mu_ = std::max(mu_ * options_.expert.mu_success_factor, options_.mu_min);
     } else if (progress <=
-               options_.mu_keep_progress_ratio * previous_progress) {
+               options_.expert.mu_keep_progress_ratio * previous_progress) {
       // The constraints improved fast at this μ: the multiplier update is
       // working, so keep μ (shrinking it only worsens conditioning) and the
       // tolerances.
@@ -647,7 +647,7 @@ bool PdalMinimizer::UpdateOuterLoop(const Vector& c, double violation,
       lambda_ = lambda_plus_;
       x_e_ = x_;
     } else if (mu_ > options_.mu_min) {
-      mu_ = std::max(mu_ * options_.mu_update_factor, options_.mu_min);
+      mu_ = std::max(mu_ * options_.expert.mu_update_factor, options_.mu_min);
       ResetTolerances();
     } else {
       // μ cannot shrink: if the violation is stationary for ½‖c − Π_C(c)‖²,
@@ -933,7 +933,7 @@ void PdalMinimizer::RefineActiveSet(KktSolver* kkt, Vector* dx,
   // repeats: a primal-dual active-set iteration on the piecewise-quadratic
   // model of the merit, which places the step much as SQP's QP would
   // (docs/algorithm.md).
-  const int max_rounds = options_.max_num_active_set_iterations;
+  const int max_rounds = options_.expert.max_num_active_set_iterations;
   if (max_rounds <= 0 || m_ == 0 || !projector_.dense_blocks().empty()) {
     return;
   }
@@ -1024,7 +1024,7 @@ bool PdalMinimizer::SolveWithStepLimit(
     }
     const double delta = stats->regularization + *extra_regularization;
     if (InfNorm(*dx) <= step_limit ||
-        10.0 * delta > options_.max_regularization) {
+        10.0 * delta > options_.expert.max_regularization) {
       return true;
     }
     const double increase =
@@ -1144,7 +1144,7 @@ bool PdalMinimizer::SearchAlongStep(KktSolver* kkt, const Vector& c,
   // crawled for 3000 iterations at steps of 10⁻³ with violations of the
   // full step 10³ times the linearised ones (docs/algorithm.md).
   std::function<bool()> bend;
-  if (options_.line_search_second_order_correction && m_ > 0 &&
+  if (options_.expert.max_num_second_order_corrections > 0 && m_ > 0 &&
       !projector_.has_penalties() && projector_.dense_blocks().empty()) {
     // Each bend adds the correction of the error left at the last corrected
     // full step, as IPOPT's repeated second-order corrections do.
@@ -1165,11 +1165,11 @@ bool PdalMinimizer::SearchAlongStep(KktSolver* kkt, const Vector& c,
     };
   }
   LineSearchOptions line_search_options;
-  line_search_options.armijo_c1 = options_.armijo_c1;
-  line_search_options.min_contraction = options_.line_search_min_contraction;
-  line_search_options.max_contraction = options_.line_search_max_contraction;
-  line_search_options.min_step_size = options_.min_step_size;
-  line_search_options.max_bends = options_.max_num_second_order_corrections;
+  line_search_options.armijo_c1 = options_.line_search_sufficient_function_decrease;
+  line_search_options.min_contraction = options_.max_line_search_step_contraction;
+  line_search_options.max_contraction = options_.min_line_search_step_contraction;
+  line_search_options.min_step_size = options_.min_line_search_step_size;
+  line_search_options.max_bends = options_.expert.max_num_second_order_corrections;
   // Nonmonotone test (Grippo, Lampariello and Lucidi): compare with the
   // largest merit of the last few iterations of this subproblem, so that
   // full Newton steps along curved constraints are not cut short.
@@ -1180,10 +1180,10 @@ bool PdalMinimizer::SearchAlongStep(KktSolver* kkt, const Vector& c,
   const LineSearchResult search =
       ArmijoBacktracking(line_search_options, merit0, directional_derivative,
                          reference, merit_at, bend);
-  if (options_.line_search_nonmonotone_memory > 0) {
+  if (options_.expert.line_search_nonmonotone_memory > 0) {
     recent_merits_.push_back(merit0);
     if (static_cast<int>(recent_merits_.size()) >
-        options_.line_search_nonmonotone_memory) {
+        options_.expert.line_search_nonmonotone_memory) {
       recent_merits_.pop_front();
     }
   }
@@ -1205,7 +1205,7 @@ bool PdalMinimizer::SearchAlongStep(KktSolver* kkt, const Vector& c,
   if (search.step_size == 0.0) {
     Terminate(TerminationType::FAILURE,
               "Line search failed: every trial point down to step " +
-                  std::to_string(options_.min_step_size) +
+                  std::to_string(options_.min_line_search_step_size) +
                   " failed to evaluate or was not finite (last: " +
                   trial_error + ").");
     return false;
@@ -1242,7 +1242,7 @@ bool PdalMinimizer::RetreatAlongStep(const Vector& x_old,
                                      std::string* error) {
   for (double alpha = 0.5 * step->step_size;; alpha *= 0.5) {
     // Below the smallest step, the current iterate is the last try.
-    if (alpha < options_.min_step_size) alpha = 0.0;
+    if (alpha < options_.min_line_search_step_size) alpha = 0.0;
     const Vector scaled_step = alpha * dx;
     if (evaluator_->Plus(x_old.data(), scaled_step.data(), x_.data())) {
       if (hard_bounds_) bounds_.Project(&x_);
@@ -1304,11 +1304,11 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
 
   KktSolverOptions kkt_options;
   kkt_options.type = solver_type_;
-  kkt_options.min_regularization = options_.min_regularization;
-  kkt_options.max_regularization = options_.max_regularization;
+  kkt_options.min_regularization = options_.expert.min_regularization;
+  kkt_options.max_regularization = options_.expert.max_regularization;
   kkt_options.regularization_increase_factor =
-      options_.regularization_increase_factor;
-  kkt_options.max_num_refinement_steps = options_.max_num_refinement_steps;
+      options_.expert.regularization_increase_factor;
+  kkt_options.max_num_refinement_steps = options_.expert.max_num_refinement_steps;
   std::string error;
   std::unique_ptr<KktSolver> kkt = KktSolver::Create(
       kkt_options, evaluator_->hessian(), evaluator_->jacobian(), &error);

@@ -65,7 +65,7 @@ void Solve(const Solver::Options& options, Problem* problem,
   if (solver_type == LinearSolverType::AUTO) {
     solver_type =
         (quasi_newton || program.num_tangent + program.num_constraints <=
-                             options.max_dense_kkt_size)
+                             options.expert.max_dense_kkt_size)
             ? LinearSolverType::DENSE_LDLT
             : LinearSolverType::SPARSE_CHOLESKY;
   }

@@ -115,14 +115,6 @@ bool Solver::Options::IsValid(std::string* error) const {
   check.Positive("dual_tolerance", dual_tolerance);
   check.NonNegative("function_tolerance", function_tolerance);
   check.Finite("function_tolerance", function_tolerance);
-  check.NonNegative("objective_scaling_max_gradient",
-                    objective_scaling_max_gradient);
-  check.Finite("objective_scaling_max_gradient",
-               objective_scaling_max_gradient);
-  check.NonNegative("constraint_scaling_max_gradient",
-                    constraint_scaling_max_gradient);
-  check.Finite("constraint_scaling_max_gradient",
-               constraint_scaling_max_gradient);
 
   // Newton step.
   check.Require(IsKnown(hessian_approximation),
@@ -142,63 +134,88 @@ bool Solver::Options::IsValid(std::string* error) const {
                     ToString(linear_solver_type) +
                     " cannot be used with hessian_approximation = BFGS; use "
                     "AUTO or DENSE_LDLT.");
-  check.NonNegative("max_dense_kkt_size", max_dense_kkt_size);
   check.AtLeast("num_threads", num_threads, 1);
-  check.Positive("min_regularization", min_regularization);
-  check.AtLeastField("max_regularization", max_regularization,
-                     "min_regularization", min_regularization);
-  check.GreaterThan("regularization_increase_factor",
-                    regularization_increase_factor, 1.0);
-  check.NonNegative("max_num_refinement_steps", max_num_refinement_steps);
-  check.NonNegative("max_num_active_set_iterations",
-                    max_num_active_set_iterations);
 
   // Augmented Lagrangian.
   check.Positive("mu_min", mu_min);
   check.Finite("mu_init", mu_init);
   check.AtLeastField("mu_init", mu_init, "mu_min", mu_min);
-  check.InOpenInterval("mu_update_factor", mu_update_factor, 0.0, 1.0);
-  check.Positive("mu_success_factor", mu_success_factor);
-  check.Require(mu_success_factor <= 1.0,
-                "mu_success_factor = " + std::to_string(mu_success_factor) +
-                    " must be at most 1.");
-  check.NonNegative("mu_keep_progress_ratio", mu_keep_progress_ratio);
-  check.Require(mu_keep_progress_ratio < 1.0,
-                "mu_keep_progress_ratio = " +
-                    std::to_string(mu_keep_progress_ratio) +
-                    " must be less than 1.");
   check.NonNegative("rho", rho);
   check.Finite("rho", rho);
-  check.Positive("eta_init", eta_init);
-  check.Finite("eta_init", eta_init);
-  check.Positive("omega_init", omega_init);
-  check.Finite("omega_init", omega_init);
-  // With μ < 1 a positive exponent makes the tolerances shrink on success.
-  check.Positive("eta_exponent", eta_exponent);
-  check.Positive("omega_exponent", omega_exponent);
 
   // Line search. c1 < 1/2 so that a full Newton step is accepted near a
   // solution, where the merit is close to quadratic.
-  check.InOpenInterval("armijo_c1", armijo_c1, 0.0, 0.5);
-  check.InOpenInterval("line_search_min_contraction",
-                       line_search_min_contraction, 0.0, 1.0);
-  check.InOpenInterval("line_search_max_contraction",
-                       line_search_max_contraction, 0.0, 1.0);
-  check.AtLeastField("line_search_max_contraction", line_search_max_contraction,
-                     "line_search_min_contraction",
-                     line_search_min_contraction);
-  check.NonNegative("line_search_nonmonotone_memory",
-                    line_search_nonmonotone_memory);
-  check.AtLeast("max_num_second_order_corrections",
-                max_num_second_order_corrections, 1);
+  check.InOpenInterval("line_search_sufficient_function_decrease",
+                       line_search_sufficient_function_decrease, 0.0, 0.5);
+  check.InOpenInterval("max_line_search_step_contraction",
+                       max_line_search_step_contraction, 0.0, 1.0);
+  check.InOpenInterval("min_line_search_step_contraction",
+                       min_line_search_step_contraction, 0.0, 1.0);
+  check.AtLeastField("min_line_search_step_contraction",
+                     min_line_search_step_contraction,
+                     "max_line_search_step_contraction",
+                     max_line_search_step_contraction);
   // A step is at most 1, so a minimum of 1 or more would never backtrack.
-  check.InOpenInterval("min_step_size", min_step_size, 0.0, 1.0);
+  check.InOpenInterval("min_line_search_step_size", min_line_search_step_size,
+                       0.0, 1.0);
 
   // Output.
   for (size_t i = 0; i < callbacks.size(); ++i) {
     check.Require(callbacks[i] != nullptr,
                   "callbacks[" + std::to_string(i) + "] is null.");
   }
+
+  // Expert options, named with their "expert." prefix.
+  const Expert& e = expert;
+  check.NonNegative("expert.objective_scaling_max_gradient",
+                    e.objective_scaling_max_gradient);
+  check.Finite("expert.objective_scaling_max_gradient",
+               e.objective_scaling_max_gradient);
+  check.NonNegative("expert.constraint_scaling_max_gradient",
+                    e.constraint_scaling_max_gradient);
+  check.Finite("expert.constraint_scaling_max_gradient",
+               e.constraint_scaling_max_gradient);
+  check.NonNegative("expert.max_dense_kkt_size", e.max_dense_kkt_size);
+  check.Positive("expert.min_regularization", e.min_regularization);
+  check.AtLeastField("expert.max_regularization", e.max_regularization,
+                     "expert.min_regularization", e.min_regularization);
+  check.GreaterThan("expert.regularization_increase_factor",
+                    e.regularization_increase_factor, 1.0);
+  check.NonNegative("expert.max_num_refinement_steps",
+                    e.max_num_refinement_steps);
+  check.Positive("expert.max_step_to_iterate_ratio",
+                 e.max_step_to_iterate_ratio);
+  check.Positive("expert.min_step_regularization", e.min_step_regularization);
+  check.Finite("expert.min_step_regularization", e.min_step_regularization);
+  check.NonNegative("expert.max_num_active_set_iterations",
+                    e.max_num_active_set_iterations);
+  check.NonNegative("expert.max_num_active_set_changes",
+                    e.max_num_active_set_changes);
+  check.NonNegative("expert.max_num_binding_set_resolves",
+                    e.max_num_binding_set_resolves);
+  check.InOpenInterval("expert.mu_update_factor", e.mu_update_factor, 0.0,
+                       1.0);
+  check.Positive("expert.mu_success_factor", e.mu_success_factor);
+  check.Require(e.mu_success_factor <= 1.0,
+                "expert.mu_success_factor = " +
+                    std::to_string(e.mu_success_factor) +
+                    " must be at most 1.");
+  check.NonNegative("expert.mu_keep_progress_ratio", e.mu_keep_progress_ratio);
+  check.Require(e.mu_keep_progress_ratio < 1.0,
+                "expert.mu_keep_progress_ratio = " +
+                    std::to_string(e.mu_keep_progress_ratio) +
+                    " must be less than 1.");
+  check.Positive("expert.eta_init", e.eta_init);
+  check.Finite("expert.eta_init", e.eta_init);
+  check.Positive("expert.omega_init", e.omega_init);
+  check.Finite("expert.omega_init", e.omega_init);
+  // With μ < 1 a positive exponent makes the tolerances shrink on success.
+  check.Positive("expert.eta_exponent", e.eta_exponent);
+  check.Positive("expert.omega_exponent", e.omega_exponent);
+  check.NonNegative("expert.line_search_nonmonotone_memory",
+                    e.line_search_nonmonotone_memory);
+  check.NonNegative("expert.max_num_second_order_corrections",
+                    e.max_num_second_order_corrections);
   return check.ok();
 }
 

@@ -37,13 +37,13 @@ TEST(SolverOptions, BoundaryValuesThatAreAllowed) {
   Solver::Options options;
   options.max_num_iterations = 0;
   options.max_solver_time_in_seconds = 0.0;
-  options.max_dense_kkt_size = 0;
-  options.max_num_refinement_steps = 0;
+  options.expert.max_dense_kkt_size = 0;
+  options.expert.max_num_refinement_steps = 0;
   options.rho = 0.0;
   options.mu_init = options.mu_min;
-  options.max_regularization = options.min_regularization;
-  options.line_search_min_contraction = 0.3;
-  options.line_search_max_contraction = 0.3;
+  options.expert.max_regularization = options.expert.min_regularization;
+  options.max_line_search_step_contraction = 0.3;
+  options.min_line_search_step_contraction = 0.3;
   options.max_solver_time_in_seconds = kInf;
   options.callbacks = {&callback, &callback};
   options.hessian_approximation = HessianApproximation::BFGS;
@@ -93,21 +93,21 @@ std::vector<BrokenRule> BrokenRules() {
        },
        p + "linear_solver_type = SPARSE_LDLT cannot be used with "
            "hessian_approximation = BFGS; use AUTO or DENSE_LDLT."},
-      {"max_dense_kkt_size", [](O* o) { o->max_dense_kkt_size = -3; },
-       p + "max_dense_kkt_size = -3 must be non-negative."},
+      {"max_dense_kkt_size", [](O* o) { o->expert.max_dense_kkt_size = -3; },
+       p + "expert.max_dense_kkt_size = -3 must be non-negative."},
       {"num_threads", [](O* o) { o->num_threads = 0; },
        p + "num_threads = 0 must be at least 1."},
-      {"min_regularization", [](O* o) { o->min_regularization = 0.0; },
-       p + "min_regularization = 0 must be positive."},
-      {"max_regularization", [](O* o) { o->max_regularization = 1e-9; },
-       p + "max_regularization = 1e-09 must be at least "
-           "Solver::Options::min_regularization = 1e-08."},
+      {"min_regularization", [](O* o) { o->expert.min_regularization = 0.0; },
+       p + "expert.min_regularization = 0 must be positive."},
+      {"max_regularization", [](O* o) { o->expert.max_regularization = 1e-9; },
+       p + "expert.max_regularization = 1e-09 must be at least "
+           "Solver::Options::expert.min_regularization = 1e-08."},
       {"regularization_increase_factor",
-       [](O* o) { o->regularization_increase_factor = 1.0; },
-       p + "regularization_increase_factor = 1 must be greater than 1."},
+       [](O* o) { o->expert.regularization_increase_factor = 1.0; },
+       p + "expert.regularization_increase_factor = 1 must be greater than 1."},
       {"max_num_refinement_steps",
-       [](O* o) { o->max_num_refinement_steps = -1; },
-       p + "max_num_refinement_steps = -1 must be non-negative."},
+       [](O* o) { o->expert.max_num_refinement_steps = -1; },
+       p + "expert.max_num_refinement_steps = -1 must be non-negative."},
       {"mu_min", [](O* o) { o->mu_min = -1.0; },
        p + "mu_min = -1 must be positive."},
       {"mu_init below mu_min", [](O* o) { o->mu_init = 1e-10; },
@@ -115,71 +115,84 @@ std::vector<BrokenRule> BrokenRules() {
            "1e-09."},
       {"mu_init infinite", [](O* o) { o->mu_init = kInf; },
        p + "mu_init = inf must be finite."},
-      {"mu_update_factor one", [](O* o) { o->mu_update_factor = 1.0; },
-       p + "mu_update_factor = 1 must be in the open interval (0, 1)."},
-      {"mu_update_factor zero", [](O* o) { o->mu_update_factor = 0.0; },
-       p + "mu_update_factor = 0 must be in the open interval (0, 1)."},
+      {"mu_update_factor one", [](O* o) { o->expert.mu_update_factor = 1.0; },
+       p + "expert.mu_update_factor = 1 must be in the open interval (0, 1)."},
+      {"mu_update_factor zero", [](O* o) { o->expert.mu_update_factor = 0.0; },
+       p + "expert.mu_update_factor = 0 must be in the open interval (0, 1)."},
       {"function_tolerance negative",
        [](O* o) { o->function_tolerance = -1.0; },
        p + "function_tolerance = -1 must be non-negative."},
       {"objective_scaling_max_gradient negative",
-       [](O* o) { o->objective_scaling_max_gradient = -1.0; },
-       p + "objective_scaling_max_gradient = -1 must be non-negative."},
+       [](O* o) { o->expert.objective_scaling_max_gradient = -1.0; },
+       p + "expert.objective_scaling_max_gradient = -1 must be non-negative."},
       {"constraint_scaling_max_gradient negative",
-       [](O* o) { o->constraint_scaling_max_gradient = -1.0; },
-       p + "constraint_scaling_max_gradient = -1 must be non-negative."},
-      {"mu_success_factor zero", [](O* o) { o->mu_success_factor = 0.0; },
-       p + "mu_success_factor = 0 must be positive."},
+       [](O* o) { o->expert.constraint_scaling_max_gradient = -1.0; },
+       p + "expert.constraint_scaling_max_gradient = -1 must be non-negative."},
+      {"mu_success_factor zero", [](O* o) { o->expert.mu_success_factor = 0.0; },
+       p + "expert.mu_success_factor = 0 must be positive."},
       {"mu_success_factor above one",
-       [](O* o) { o->mu_success_factor = 1.5; },
-       p + "mu_success_factor = 1.500000 must be at most 1."},
+       [](O* o) { o->expert.mu_success_factor = 1.5; },
+       p + "expert.mu_success_factor = 1.500000 must be at most 1."},
       {"line_search_nonmonotone_memory negative",
-       [](O* o) { o->line_search_nonmonotone_memory = -1; },
-       p + "line_search_nonmonotone_memory = -1 must be non-negative."},
-      {"max_num_second_order_corrections zero",
-       [](O* o) { o->max_num_second_order_corrections = 0; },
-       p + "max_num_second_order_corrections = 0 must be at least 1."},
+       [](O* o) { o->expert.line_search_nonmonotone_memory = -1; },
+       p + "expert.line_search_nonmonotone_memory = -1 must be non-negative."},
+      {"max_num_second_order_corrections negative",
+       [](O* o) { o->expert.max_num_second_order_corrections = -1; },
+       p + "expert.max_num_second_order_corrections = -1 must be "
+           "non-negative."},
+      {"max_step_to_iterate_ratio zero",
+       [](O* o) { o->expert.max_step_to_iterate_ratio = 0.0; },
+       p + "expert.max_step_to_iterate_ratio = 0 must be positive."},
+      {"min_step_regularization infinite",
+       [](O* o) { o->expert.min_step_regularization = kInf; },
+       p + "expert.min_step_regularization = inf must be finite."},
+      {"max_num_active_set_changes negative",
+       [](O* o) { o->expert.max_num_active_set_changes = -1; },
+       p + "expert.max_num_active_set_changes = -1 must be non-negative."},
+      {"max_num_binding_set_resolves negative",
+       [](O* o) { o->expert.max_num_binding_set_resolves = -2; },
+       p + "expert.max_num_binding_set_resolves = -2 must be non-negative."},
       {"mu_keep_progress_ratio negative",
-       [](O* o) { o->mu_keep_progress_ratio = -0.5; },
-       p + "mu_keep_progress_ratio = -0.5 must be non-negative."},
+       [](O* o) { o->expert.mu_keep_progress_ratio = -0.5; },
+       p + "expert.mu_keep_progress_ratio = -0.5 must be non-negative."},
       {"mu_keep_progress_ratio one",
-       [](O* o) { o->mu_keep_progress_ratio = 1.0; },
-       p + "mu_keep_progress_ratio = 1.000000 must be less than 1."},
+       [](O* o) { o->expert.mu_keep_progress_ratio = 1.0; },
+       p + "expert.mu_keep_progress_ratio = 1.000000 must be less than 1."},
       {"rho negative", [](O* o) { o->rho = -0.5; },
        p + "rho = -0.5 must be non-negative."},
       {"rho infinite", [](O* o) { o->rho = kInf; },
        p + "rho = inf must be finite."},
-      {"eta_init", [](O* o) { o->eta_init = 0.0; },
-       p + "eta_init = 0 must be positive."},
-      {"omega_init", [](O* o) { o->omega_init = -1.0; },
-       p + "omega_init = -1 must be positive."},
-      {"eta_exponent", [](O* o) { o->eta_exponent = 0.0; },
-       p + "eta_exponent = 0 must be positive."},
-      {"omega_exponent", [](O* o) { o->omega_exponent = -1.0; },
-       p + "omega_exponent = -1 must be positive."},
-      {"armijo_c1 half", [](O* o) { o->armijo_c1 = 0.5; },
-       p + "armijo_c1 = 0.5 must be in the open interval (0, 0.5)."},
-      {"armijo_c1 zero", [](O* o) { o->armijo_c1 = 0.0; },
-       p + "armijo_c1 = 0 must be in the open interval (0, 0.5)."},
+      {"eta_init", [](O* o) { o->expert.eta_init = 0.0; },
+       p + "expert.eta_init = 0 must be positive."},
+      {"omega_init", [](O* o) { o->expert.omega_init = -1.0; },
+       p + "expert.omega_init = -1 must be positive."},
+      {"eta_exponent", [](O* o) { o->expert.eta_exponent = 0.0; },
+       p + "expert.eta_exponent = 0 must be positive."},
+      {"omega_exponent", [](O* o) { o->expert.omega_exponent = -1.0; },
+       p + "expert.omega_exponent = -1 must be positive."},
+      {"line_search_sufficient_function_decrease half", [](O* o) { o->line_search_sufficient_function_decrease = 0.5; },
+       p + "line_search_sufficient_function_decrease = 0.5 must be in the open interval (0, 0.5)."},
+      {"line_search_sufficient_function_decrease zero", [](O* o) { o->line_search_sufficient_function_decrease = 0.0; },
+       p + "line_search_sufficient_function_decrease = 0 must be in the open interval (0, 0.5)."},
       {"min_contraction zero",
-       [](O* o) { o->line_search_min_contraction = 0.0; },
-       p + "line_search_min_contraction = 0 must be in the open interval "
+       [](O* o) { o->max_line_search_step_contraction = 0.0; },
+       p + "max_line_search_step_contraction = 0 must be in the open interval "
            "(0, 1)."},
       {"max_contraction one",
-       [](O* o) { o->line_search_max_contraction = 1.0; },
-       p + "line_search_max_contraction = 1 must be in the open interval "
+       [](O* o) { o->min_line_search_step_contraction = 1.0; },
+       p + "min_line_search_step_contraction = 1 must be in the open interval "
            "(0, 1)."},
       {"contraction order",
        [](O* o) {
-         o->line_search_min_contraction = 0.6;
-         o->line_search_max_contraction = 0.4;
+         o->max_line_search_step_contraction = 0.6;
+         o->min_line_search_step_contraction = 0.4;
        },
-       p + "line_search_max_contraction = 0.4 must be at least "
-           "Solver::Options::line_search_min_contraction = 0.6."},
-      {"min_step_size zero", [](O* o) { o->min_step_size = 0.0; },
-       p + "min_step_size = 0 must be in the open interval (0, 1)."},
-      {"min_step_size one", [](O* o) { o->min_step_size = 1.0; },
-       p + "min_step_size = 1 must be in the open interval (0, 1)."},
+       p + "min_line_search_step_contraction = 0.4 must be at least "
+           "Solver::Options::max_line_search_step_contraction = 0.6."},
+      {"min_line_search_step_size zero", [](O* o) { o->min_line_search_step_size = 0.0; },
+       p + "min_line_search_step_size = 0 must be in the open interval (0, 1)."},
+      {"min_line_search_step_size one", [](O* o) { o->min_line_search_step_size = 1.0; },
+       p + "min_line_search_step_size = 1 must be in the open interval (0, 1)."},
       {"null callback",
        [](O* o) {
          static NoOpCallback callback;

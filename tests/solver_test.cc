@@ -700,7 +700,7 @@ TEST(SolverTest, ObjectiveScalingKeepsTheUsersUnits) {
     const ConstraintBlockId id = problem.AddInequalityConstraintBlock(
         new AutoDiffFunction<AtMostOne, 1, 1>(new AtMostOne), &x);
     Solver::Options options = TightOptions();
-    options.objective_scaling_max_gradient = max_gradient;
+    options.expert.objective_scaling_max_gradient = max_gradient;
     Solver::Summary summary;
     Solve(options, &problem, &summary);
     ASSERT_EQ(summary.termination_type, TerminationType::CONVERGENCE)
@@ -753,7 +753,7 @@ TEST(SolverTest, ConstraintScalingKeepsTheUsersUnits) {
     const ConstraintBlockId half_plane = problem.AddInequalityConstraintBlock(
         new AutoDiffFunction<SteepHalfPlane, 1, 2>(new SteepHalfPlane), x);
     Solver::Options options = TightOptions();
-    options.constraint_scaling_max_gradient = max_gradient;
+    options.expert.constraint_scaling_max_gradient = max_gradient;
     Solver::Summary summary;
     Solve(options, &problem, &summary);
     ASSERT_EQ(summary.termination_type, TerminationType::CONVERGENCE)
@@ -803,7 +803,7 @@ struct UnitCircle {
 // second-order correction tests measure.
 Solver::Options StiffMonotoneOptions(int max_num_iterations) {
   Solver::Options options = TightOptions();
-  options.line_search_nonmonotone_memory = 0;
+  options.expert.line_search_nonmonotone_memory = 0;
   options.mu_init = 1e-6;
   options.max_num_iterations = max_num_iterations;
   return options;
@@ -820,7 +820,7 @@ TEST(SolverTest, SecondOrderCorrectionTakesFullStepsAlongACurvedConstraint) {
     const ConstraintBlockId circle = problem.AddEqualityConstraintBlock(
         new AutoDiffFunction<UnitCircle, 1, 2>(new UnitCircle), x);
     Solver::Options options = StiffMonotoneOptions(50);
-    options.line_search_second_order_correction = correction;
+    if (!correction) options.expert.max_num_second_order_corrections = 0;
     Solver::Summary summary;
     Solve(options, &problem, &summary);
     int cut_steps = 0;
@@ -877,7 +877,7 @@ TEST(SolverTest, RepeatedSecondOrderCorrectionsFollowAStronglyCurvedConstraint) 
     const ConstraintBlockId curve = problem.AddEqualityConstraintBlock(
         new AutoDiffFunction<SteepExponential, 1, 2>(new SteepExponential), x);
     Solver::Options options = StiffMonotoneOptions(200);
-    options.max_num_second_order_corrections = corrections;
+    options.expert.max_num_second_order_corrections = corrections;
     Solver::Summary summary;
     Solve(options, &problem, &summary);
     ASSERT_EQ(summary.termination_type, TerminationType::CONVERGENCE)
@@ -1307,7 +1307,7 @@ TEST(SolverTest, TrialPointsWhereAFunctionFailsAreNeverAccepted) {
   Recorder recorder;
   Solver::Options options = TightOptions();
   options.hard_parameter_bounds = false;
-  options.max_num_active_set_iterations = 0;
+  options.expert.max_num_active_set_iterations = 0;
   options.callbacks = {&recorder};
   Solver::Summary summary;
   Solve(options, &problem, &summary);

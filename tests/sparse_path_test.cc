@@ -156,7 +156,7 @@ Outcome SolveSwingUp(LinearSolverType linear_solver, int num_threads,
   options.num_threads = num_threads;
   options.max_num_iterations = 1000;
   if (active_set_iterations >= 0) {
-    options.max_num_active_set_iterations = active_set_iterations;
+    options.expert.max_num_active_set_iterations = active_set_iterations;
   }
   Outcome outcome;
   Solve(options, &problem, &outcome.summary);

@@ -19,6 +19,130 @@ struct Solver {
   /// The solver's settings. Every field has a default suitable for most
   /// problems. IsValid names the first rule a set of options breaks.
   struct Options {
+    /// The algorithm's internal constants: the inertia-correction ladder,
+    /// the BCL update rules, the active-set rounds, the scaling thresholds.
+    /// Their defaults are what docs/algorithm.md's tuning history measured
+    /// best; change them to study the method, not to make a problem solve
+    /// (see docs/options_and_statuses.md, "Expert options").
+    struct Expert {
+      // --- Scaling ----------------------------------------------------------
+
+      /// Objective scaling, as IPOPT's nlp_scaling_max_gradient: when the
+      /// problem has constraint rows and ‖∇F(x₀)‖∞ exceeds this, the solver
+      /// works on s·F with s = objective_scaling_max_gradient / ‖∇F(x₀)‖∞
+      /// (multipliers scale with it). Everything reported, and every
+      /// tolerance, stays in the user's units. Not applied with
+      /// L1PenaltySet blocks. 0 (the default) disables it: at 100 the
+      /// double-pendulum swing-up needs more iterations, since a smaller
+      /// objective against the same μ makes the penalty stiffer.
+      double objective_scaling_max_gradient = 0.0;
+      /// Constraint scaling, as IPOPT's gradient-based scaling: each output
+      /// i of a constraint block whose set IsInvariantUnderRowScaling
+      /// (equality and inequality blocks) with ‖∇c_i(x₀)‖∞ above this is
+      /// multiplied by d_i = constraint_scaling_max_gradient / ‖∇c_i(x₀)‖∞
+      /// inside the solver, so that one steep row does not take the whole
+      /// penalty. The problem is unchanged; violations, multipliers and
+      /// primal_tolerance stay in the user's units. 0 disables it.
+      double constraint_scaling_max_gradient = 100.0;
+
+      // --- Linear algebra ---------------------------------------------------
+
+      /// With LinearSolverType::AUTO, problems with at most this many
+      /// tangent variables plus constraint outputs use DENSE_LDLT, larger
+      /// ones SPARSE_CHOLESKY.
+      int max_dense_kkt_size = 200;
+      /// Smallest nonzero regularisation δ, added to the Hessian when the
+      /// KKT matrix shows it is not positive definite on the constraints'
+      /// null space. Each iteration first tries δ = 0, then a third of the
+      /// previous δ (this value when that is smaller), then larger ones.
+      double min_regularization = 1e-8;
+      /// Largest δ; beyond it the step is a numerical breakdown (FAILURE).
+      double max_regularization = 1e10;
+      /// Factor by which δ grows while the KKT inertia is wrong (the first
+      /// increase is ×100 when the previous iteration needed no δ).
+      double regularization_increase_factor = 10.0;
+      /// Iterative-refinement steps on each Newton system (against the
+      /// matrix actually factored, K(δ); see docs/algorithm.md).
+      int max_num_refinement_steps = 5;
+
+      // --- Newton step ------------------------------------------------------
+
+      /// A Newton step longer than this × max(1, ‖x‖∞) is solved again with
+      /// more regularisation (at least min_step_regularization, then ×10),
+      /// which bends it towards steepest descent, like a trust region.
+      double max_step_to_iterate_ratio = 1e3;
+      /// The first δ of those re-solves, and the floor of the
+      /// regularisation memory after a step the line search cut below 0.1.
+      double min_step_regularization = 1e-4;
+      /// The Newton step linearises the constraints' projections at the
+      /// current point, so a constraint the step crosses is seen only by
+      /// the line search, which then cuts the step at the kink. With k > 0
+      /// the step is re-solved, up to k times, with the active set read at
+      /// the step's linearised end, until that set repeats: a primal-dual
+      /// active-set iteration on the piecewise-quadratic model of the
+      /// merit, which places the step much as an SQP step would. Each round
+      /// is solved by GMRES preconditioned with the step's own
+      /// factorisation (no new factorisation). 0 solves once. Not applied
+      /// to blocks with a non-diagonal projection Jacobian (cones).
+      int max_num_active_set_iterations = 5;
+      /// The rounds stop once the model's active set differs from the
+      /// iterate's in more rows than this; GMRES gets this many iterations
+      /// beyond the 2k + 1 that k changed rows need in exact arithmetic.
+      int max_num_active_set_changes = 20;
+      /// With hard_parameter_bounds: re-solves of one step whose set of
+      /// coordinates held at their bound changed (a coordinate the step
+      /// pushes out of the box, or a held one it would move inwards).
+      int max_num_binding_set_resolves = 10;
+
+      // --- Augmented Lagrangian (BCL outer loop) ----------------------------
+
+      /// μ ← max(μ · mu_update_factor, mu_min) when the constraints did not
+      /// improve enough in an outer iteration.
+      double mu_update_factor = 0.01;
+      /// μ ← max(μ · mu_success_factor, mu_min) after an outer iteration
+      /// whose constraints did improve enough (the η test passed), once the
+      /// tolerances η and ω have been tightened with the old μ. 1 keeps μ,
+      /// as classic BCL does; smaller values make the multiplier updates
+      /// converge superlinearly.
+      double mu_success_factor = 0.03;
+      /// Progress-driven penalty: when an outer iteration fails the η test
+      /// but the constraint progress measure ‖c − Π_C(c + μλ)‖∞ fell below
+      /// this fraction of its previous value, the multipliers are updated
+      /// and μ is kept. 0 gives the classic BCL rule (μ shrinks on every
+      /// failure).
+      double mu_keep_progress_ratio = 0.25;
+      /// Initial constraint-progress tolerance η of the subproblems; when μ
+      /// shrinks, η is reset to eta_init μ^0.1.
+      double eta_init = 1.0;
+      /// Initial inner stationarity tolerance ω of the subproblems; when μ
+      /// shrinks, ω is reset to omega_init μ. The subproblem need not be
+      /// solved tightly at a μ about to shrink.
+      double omega_init = 10.0;
+      /// On an outer iteration that accepts the multipliers,
+      /// η ← η μ^eta_exponent.
+      double eta_exponent = 0.9;
+      /// On an outer iteration that accepts the multipliers,
+      /// ω ← ω μ^omega_exponent.
+      double omega_exponent = 1.0;
+
+      // --- Line search ------------------------------------------------------
+
+      /// Nonmonotone line search: the sufficient-decrease test compares
+      /// with the largest merit of this many previous iterations of the
+      /// current subproblem (μ and λ_e fixed) instead of the current merit,
+      /// which lets full Newton steps through curved constraints (the
+      /// Maratos effect). 0 gives the monotone Armijo test.
+      int line_search_nonmonotone_memory = 4;
+      /// Second-order corrections: when the full Newton step fails the
+      /// sufficient-decrease test, the line search runs along the curved
+      /// path x ⊕ (α dx + α² d), where d (from the step's factorisation)
+      /// cancels the constraints' second-order error at α = 1; a full step
+      /// that still fails is corrected again from the error left there, up
+      /// to this many corrections in all, while each lowers the merit at
+      /// α = 1 (IPOPT's max_soc, whose default is 4). 0 disables them.
+      int max_num_second_order_corrections = 2;
+    };
+
     // --- Termination -------------------------------------------------------
 
     /// Maximum number of Newton iterations, over all outer iterations.
@@ -42,27 +166,6 @@ struct Solver {
     /// augmented-Lagrangian rows, where the iterates may be infeasible and
     /// a stalled objective does not imply a KKT point.
     double function_tolerance = 0.0;
-    /// Objective scaling, as IPOPT's nlp_scaling_max_gradient: when the
-    /// problem has constraint rows and ‖∇F(x₀)‖∞ exceeds this, the solver
-    /// works on s·F with s = objective_scaling_max_gradient / ‖∇F(x₀)‖∞
-    /// (multipliers scale with it). Everything reported, and every
-    /// tolerance, stays in the user's units. Not applied with L1PenaltySet
-    /// blocks. 0 (the default) disables it. Measured (docs/benchmarks.md,
-    /// "Tuning"): at 100, IPOPT's value, the Hock–Schittkowski set needs
-    /// half the iterations in all and solves one problem more, but the
-    /// double-pendulum swing-up needs 598 iterations instead of 414, since
-    /// a smaller objective against the same μ makes the penalty stiffer.
-    double objective_scaling_max_gradient = 0.0;
-    /// Constraint scaling, as IPOPT's gradient-based scaling: each output i
-    /// of a constraint block whose set IsInvariantUnderRowScaling (equality
-    /// and inequality blocks) with ‖∇c_i(x₀)‖∞ above this is multiplied by
-    /// d_i = constraint_scaling_max_gradient / ‖∇c_i(x₀)‖∞ inside the
-    /// solver, so that one steep row does not dominate the penalty. The
-    /// problem is unchanged; violations, multipliers and primal_tolerance
-    /// stay in the user's units. 0 disables it. Measured (docs/benchmarks.md,
-    /// "Tuning"): at 100, IPOPT's value, the Hock–Schittkowski set solves
-    /// two problems more (TP 98, 109) in fewer iterations.
-    double constraint_scaling_max_gradient = 100.0;
 
     // --- Newton step -------------------------------------------------------
 
@@ -70,40 +173,9 @@ struct Solver {
     HessianApproximation hessian_approximation = HessianApproximation::EXACT;
     /// Linear solver for the Newton (KKT) system.
     LinearSolverType linear_solver_type = LinearSolverType::AUTO;
-    /// With AUTO, problems with at most this many tangent variables plus
-    /// constraint outputs use DENSE_LDLT, larger ones SPARSE_CHOLESKY.
-    int max_dense_kkt_size = 200;
     /// Threads used to evaluate residual, constraint and objective-term
     /// blocks. Results do not depend on it.
     int num_threads = 1;
-    /// Smallest nonzero regularisation δ, added to the Hessian when the KKT
-    /// matrix shows it is not positive definite on the constraints' null
-    /// space. Each iteration first tries δ = 0, then a third of the
-    /// previous δ (this value when that is smaller), then larger ones.
-    double min_regularization = 1e-8;
-    /// Largest δ; beyond it the step is a numerical breakdown (FAILURE).
-    double max_regularization = 1e10;
-    /// Factor by which δ grows while the KKT inertia is wrong (the first
-    /// increase is ×100 when the previous iteration needed no δ).
-    double regularization_increase_factor = 10.0;
-    /// Iterative-refinement steps on each Newton system (against the matrix
-    /// actually factored, K(δ); see docs/algorithm.md).
-    int max_num_refinement_steps = 5;
-    /// The Newton step linearises the constraints' projections at the
-    /// current point, so a constraint the step crosses (a bound it would
-    /// pass, an inequality it would violate, or one it would leave) is seen
-    /// only by the line search, which then cuts the step at the kink. With
-    /// k > 0 the step is re-solved, up to k times, with the active set read
-    /// at the step's linearised end, until that set repeats: a primal-dual
-    /// active-set iteration on the piecewise-quadratic model of the merit,
-    /// which places the step much as an SQP step would. Each round is
-    /// solved by GMRES preconditioned with the step's own factorisation (no
-    /// new factorisation), and the rounds stop once more than 20 rows
-    /// differ from the current active set. GMRES keeps one vector of the
-    /// KKT system's size per iteration, at most 41. 0 solves once. Not
-    /// applied to blocks with a non-diagonal projection Jacobian (cones).
-    int max_num_active_set_iterations = 5;
-
     /// How parameter bounds (`ceres::Problem::SetParameterLowerBound` and
     /// `SetParameterUpperBound`) on blocks without a manifold are kept.
     /// true: every point the solver evaluates lies inside them. The step
@@ -117,89 +189,49 @@ struct Solver {
     /// converges. Bounds on blocks with a manifold are always rows.
     bool hard_parameter_bounds = true;
 
-    // --- Augmented Lagrangian (BCL outer loop) ------------------------------
+    // --- Augmented Lagrangian ----------------------------------------------
 
-    /// Initial penalty parameter μ.
+    /// Initial penalty parameter μ. Smaller values trust the starting
+    /// multipliers more (warm starts); larger ones let the first
+    /// subproblems move far from infeasible starts.
     double mu_init = 1e-2;
     /// Smallest μ.
     double mu_min = 1e-9;
-    /// μ ← max(μ · mu_update_factor, mu_min) when the constraints did not
-    /// improve enough in an outer iteration.
-    double mu_update_factor = 0.01;
-    /// μ ← max(μ · mu_success_factor, mu_min) after an outer iteration
-    /// whose constraints did improve enough (the η test passed), once the
-    /// tolerances η and ω have been tightened with the old μ. 1 keeps μ, as
-    /// classic BCL does; smaller values make the multiplier updates converge
-    /// superlinearly.
-    double mu_success_factor = 0.03;
-    /// Progress-driven penalty: when an outer iteration fails the η test
-    /// but the constraint progress measure ‖c − Π_C(c + μλ)‖∞ fell below
-    /// this fraction of its previous value, the multipliers are updated and
-    /// μ is kept. 0 gives the classic BCL rule (μ shrinks on every failure).
-    double mu_keep_progress_ratio = 0.25;
     /// Primal proximal weight ρ: adds ρ/2 ‖x ⊖ x_e‖² to each subproblem
     /// (0 disables it).
     double rho = 0.0;
-    /// Initial constraint-progress tolerance η of the subproblems; when μ
-    /// shrinks, η is reset to eta_init μ^0.1.
-    double eta_init = 1.0;
-    /// Initial inner stationarity tolerance ω of the subproblems; when μ
-    /// shrinks, ω is reset to omega_init μ. The subproblem need not be
-    /// solved tightly at a μ about to shrink: 10 (ω₀ = 0.1 at the default
-    /// μ₀) took the median iteration ratio to IPOPT on the HS set from 1.29
-    /// to 1.25 and the parking-garage ±0.05 m benchmark from 213 to 172
-    /// iterations, against 1.
-    double omega_init = 10.0;
-    /// On an outer iteration that accepts the multipliers,
-    /// η ← η μ^eta_exponent.
-    double eta_exponent = 0.9;
-    /// On an outer iteration that accepts the multipliers,
-    /// ω ← ω μ^omega_exponent.
-    double omega_exponent = 1.0;
 
-    // --- Line search --------------------------------------------------------
+    // --- Line search (Ceres's names and meanings) ---------------------------
 
-    /// Armijo sufficient-decrease constant.
-    double armijo_c1 = 1e-4;
+    /// Armijo sufficient-decrease constant, as Ceres's
+    /// line_search_sufficient_function_decrease.
+    double line_search_sufficient_function_decrease = 1e-4;
     /// Each backtracking step shrinks the step length α to at least this
     /// fraction of its previous value (safeguarded quadratic/cubic
-    /// interpolation).
-    double line_search_min_contraction = 0.1;
+    /// interpolation), as Ceres's max_line_search_step_contraction.
+    double max_line_search_step_contraction = 0.1;
     /// Each backtracking step shrinks α to at most this fraction of its
-    /// previous value.
-    double line_search_max_contraction = 0.5;
-    /// Nonmonotone line search: the sufficient-decrease test compares with
-    /// the largest merit of this many previous iterations of the current
-    /// subproblem (μ and λ_e fixed) instead of the current merit, which lets
-    /// full Newton steps through curved constraints (the Maratos effect).
-    /// 0 gives the monotone Armijo test.
-    int line_search_nonmonotone_memory = 4;
-    /// Second-order correction: when the full Newton step fails the
-    /// sufficient-decrease test, the line search runs along the curved path
-    /// x ⊕ (α dx + α² d) instead of the straight one, where d (from the
-    /// step's factorisation) cancels the constraints' second-order error
-    /// at α = 1. The path has the step's slope at α = 0. It is skipped when
-    /// d is longer than dx.
-    bool line_search_second_order_correction = true;
-    /// With line_search_second_order_correction: a full step that still
-    /// fails on the corrected path is corrected again from the constraint
-    /// error left there, up to this many corrections in all (≥ 1), while
-    /// each lowers the merit at α = 1 (IPOPT's max_soc, whose default is 4).
-    /// Each costs one solve with the step's factorisation. Measured
-    /// (docs/algorithm.md, "The line search"): 2 instead of 1 cut the
-    /// double-pendulum swing-up's iterations, summed over eight horizons of
-    /// 100 to 1000 knots, from 7030 to 3326.
-    int max_num_second_order_corrections = 2;
-    /// Below this step length the line search gives up and takes the step
-    /// (the merit is then assumed flat to rounding).
-    double min_step_size = 1e-12;
+    /// previous value, as Ceres's min_line_search_step_contraction.
+    double min_line_search_step_contraction = 0.5;
+    /// Below this step length the line search gives up, as Ceres's
+    /// min_line_search_step_size; the step is then taken when its point
+    /// evaluates (the merit is flat to rounding along it).
+    double min_line_search_step_size = 1e-12;
 
     // --- Output -------------------------------------------------------------
 
     /// Print one row per iteration to stdout.
     bool minimizer_progress_to_stdout = false;
+    /// As Ceres's option of the same name: when true, the parameter blocks
+    /// hold the current iterate whenever a callback is called, so that a
+    /// callback can read (e.g. draw) the state. When the solve then ends
+    /// without a usable solution they are restored to their initial values.
+    bool update_state_every_iteration = false;
     /// Called after every iteration; not owned.
     std::vector<IterationCallback*> callbacks;
+
+    /// The algorithm's expert knobs.
+    Expert expert;
 
     /// True if every field is in range; otherwise `error` names the field
     /// and the rule.
