@@ -43,7 +43,8 @@ class Evaluator {
   // blocks plus, with EXACT, the second-order terms of every
   // SecondOrderFunction: ∇²g for objective terms, Σ λ_k ∇²c_k for constraint
   // blocks with λ = `multipliers`, and Σ ρ'·r_k ∇²r_k for residual blocks.
-  // With BFGS, H is left zero for the caller to fill.
+  // With BFGS, H is left zero (the minimizer keeps its own model in H's
+  // pattern). The outputs are read-only: the Newton step works on a copy.
   bool EvaluateDerivatives(const double* x, const Vector& multipliers,
                            std::string* error);
 
@@ -52,7 +53,6 @@ class Evaluator {
   const Vector& constraints() const { return constraints_; }
   const SparseMatrix& jacobian() const { return jacobian_; }
   const SparseMatrix& hessian() const { return hessian_; }
-  SparseMatrix* mutable_hessian() { return &hessian_; }
   // Value index of each diagonal entry of hessian().
   const std::vector<int>& hessian_diagonal() const { return diagonal_; }
 

@@ -2,8 +2,8 @@
 
 #include <chrono>
 
-#include "evaluator.h"
 #include "minimizer.h"
+#include "preprocessor.h"
 #include "problem_impl.h"
 #include "program.h"
 
@@ -16,21 +16,28 @@ double Now() {
       .count();
 }
 
-void FillProblemCounts(const internal::Program& program,
-                       Solver::Summary* summary) {
-  summary->num_parameter_blocks = static_cast<int>(program.variables.size());
-  summary->num_parameters = program.num_ambient;
-  summary->num_effective_parameters = program.num_tangent;
-  summary->num_residual_blocks =
-      static_cast<int>(program.residual_blocks.size());
-  summary->num_residuals = program.num_residuals;
-  summary->num_objective_terms =
-      static_cast<int>(program.objective_terms.size());
-  summary->num_constraint_blocks = program.num_user_constraint_blocks;
-  summary->num_constraints = program.num_constraints;
-  summary->num_equality_constraints = program.num_equality_constraints;
-  summary->num_inequality_constraints = program.num_inequality_constraints;
-  summary->num_bound_constraints = program.num_bound_constraints;
+// The solution and its multipliers into the user's blocks, or, when the
+// solve left nothing usable, the user's values back (iterates may have been
+// written into them for the callbacks).
+void WriteBack(const internal::PreprocessedProblem& preprocessed,
+               const internal::MinimizerResult& result,
+               const Solver::Summary& summary) {
+  const internal::Program& program = preprocessed.program;
+  if (!summary.IsSolutionUsable() ||
+      result.x.size() != preprocessed.x0.size()) {
+    if (preprocessed.options.update_state_every_iteration) {
+      internal::ScatterState(program, preprocessed.user_state.data());
+    }
+    return;
+  }
+  internal::ScatterState(program, result.x.data());
+  for (const internal::FunctionBlock& block : program.constraint_blocks) {
+    if (block.source == nullptr) continue;
+    std::vector<double>& multipliers = block.source->multipliers();
+    for (int k = 0; k < block.num_rows; ++k) {
+      multipliers[k] = result.multipliers[block.row_offset + k];
+    }
+  }
 }
 
 }  // namespace
@@ -49,64 +56,24 @@ void Solve(const Solver::Options& options, Problem* problem,
     summary->total_time_in_seconds = Now() - start;
   };
   if (problem == nullptr) return fail("Problem is null.");
+
+  internal::PreprocessedProblem preprocessed;
   std::string error;
-  if (!options.IsValid(&error)) return fail("Invalid options: " + error);
-  if (!problem->IsValid(&error)) return fail("Invalid problem: " + error);
-
-  internal::Program program;
-  if (!internal::BuildProgram(problem, &program, &error)) {
-    return fail("Invalid problem: " + error);
-  }
-  FillProblemCounts(program, summary);
-
-  LinearSolverType solver_type = options.linear_solver_type;
-  const bool quasi_newton =
-      options.hessian_approximation == HessianApproximation::BFGS;
-  if (solver_type == LinearSolverType::AUTO) {
-    solver_type =
-        (quasi_newton || program.num_tangent + program.num_constraints <=
-                             options.expert.max_dense_kkt_size)
-            ? LinearSolverType::DENSE_LDLT
-            : LinearSolverType::SPARSE_CHOLESKY;
-  }
-  summary->linear_solver_type_used = solver_type;
-  summary->num_threads_used = options.num_threads;
-
-  internal::EvaluatorOptions evaluator_options;
-  evaluator_options.hessian_approximation = options.hessian_approximation;
-  evaluator_options.num_threads = options.num_threads;
-  evaluator_options.dense_hessian = quasi_newton;
-  internal::Evaluator evaluator(program, evaluator_options);
-
-  Eigen::VectorXd x0(program.num_ambient);
-  internal::GatherState(program, x0.data());
-  Eigen::VectorXd lambda0 = Eigen::VectorXd::Zero(program.num_constraints);
-  for (const internal::FunctionBlock& block : program.constraint_blocks) {
-    if (block.source == nullptr) continue;
-    const std::vector<double>& multipliers = block.source->multipliers();
-    for (int k = 0; k < block.num_rows; ++k) {
-      lambda0[block.row_offset + k] = multipliers[k];
-    }
+  if (!internal::Preprocess(options, problem, &preprocessed, summary, &error)) {
+    return fail(error);
   }
   const double minimizer_start = Now();
   summary->preprocessor_time_in_seconds = minimizer_start - start;
 
   internal::MinimizerResult result;
-  internal::Minimize(options, solver_type, program, &evaluator, x0, lambda0,
-                     start, summary, &result);
+  internal::Minimize(
+      preprocessed.options, preprocessed.program, preprocessed.evaluator.get(),
+      preprocessed.kkt_solver.get(), preprocessed.scaling, preprocessed.x0,
+      preprocessed.lambda0, start, summary, &result);
   summary->minimizer_time_in_seconds = Now() - minimizer_start;
-  summary->evaluation_time_in_seconds = evaluator.time_in_seconds();
-
-  if (summary->IsSolutionUsable() && result.x.size() == x0.size()) {
-    internal::ScatterState(program, result.x.data());
-    for (const internal::FunctionBlock& block : program.constraint_blocks) {
-      if (block.source == nullptr) continue;
-      std::vector<double>& multipliers = block.source->multipliers();
-      for (int k = 0; k < block.num_rows; ++k) {
-        multipliers[k] = result.multipliers[block.row_offset + k];
-      }
-    }
-  }
+  summary->evaluation_time_in_seconds =
+      preprocessed.evaluator->time_in_seconds();
+  WriteBack(preprocessed, result, *summary);
   summary->total_time_in_seconds = Now() - start;
 }
 

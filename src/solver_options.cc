@@ -151,10 +151,9 @@ bool Solver::Options::IsValid(std::string* error) const {
                        max_line_search_step_contraction, 0.0, 1.0);
   check.InOpenInterval("min_line_search_step_contraction",
                        min_line_search_step_contraction, 0.0, 1.0);
-  check.AtLeastField("min_line_search_step_contraction",
-                     min_line_search_step_contraction,
-                     "max_line_search_step_contraction",
-                     max_line_search_step_contraction);
+  check.AtLeastField(
+      "min_line_search_step_contraction", min_line_search_step_contraction,
+      "max_line_search_step_contraction", max_line_search_step_contraction);
   // A step is at most 1, so a minimum of 1 or more would never backtrack.
   check.InOpenInterval("min_line_search_step_size", min_line_search_step_size,
                        0.0, 1.0);
@@ -193,13 +192,12 @@ bool Solver::Options::IsValid(std::string* error) const {
                     e.max_num_active_set_changes);
   check.NonNegative("expert.max_num_binding_set_resolves",
                     e.max_num_binding_set_resolves);
-  check.InOpenInterval("expert.mu_update_factor", e.mu_update_factor, 0.0,
-                       1.0);
+  check.InOpenInterval("expert.mu_update_factor", e.mu_update_factor, 0.0, 1.0);
   check.Positive("expert.mu_success_factor", e.mu_success_factor);
-  check.Require(e.mu_success_factor <= 1.0,
-                "expert.mu_success_factor = " +
-                    std::to_string(e.mu_success_factor) +
-                    " must be at most 1.");
+  check.Require(
+      e.mu_success_factor <= 1.0,
+      "expert.mu_success_factor = " + std::to_string(e.mu_success_factor) +
+          " must be at most 1.");
   check.NonNegative("expert.mu_keep_progress_ratio", e.mu_keep_progress_ratio);
   check.Require(e.mu_keep_progress_ratio < 1.0,
                 "expert.mu_keep_progress_ratio = " +

@@ -128,7 +128,8 @@ std::vector<BrokenRule> BrokenRules() {
       {"constraint_scaling_max_gradient negative",
        [](O* o) { o->expert.constraint_scaling_max_gradient = -1.0; },
        p + "expert.constraint_scaling_max_gradient = -1 must be non-negative."},
-      {"mu_success_factor zero", [](O* o) { o->expert.mu_success_factor = 0.0; },
+      {"mu_success_factor zero",
+       [](O* o) { o->expert.mu_success_factor = 0.0; },
        p + "expert.mu_success_factor = 0 must be positive."},
       {"mu_success_factor above one",
        [](O* o) { o->expert.mu_success_factor = 1.5; },
@@ -170,10 +171,14 @@ std::vector<BrokenRule> BrokenRules() {
        p + "expert.eta_exponent = 0 must be positive."},
       {"omega_exponent", [](O* o) { o->expert.omega_exponent = -1.0; },
        p + "expert.omega_exponent = -1 must be positive."},
-      {"line_search_sufficient_function_decrease half", [](O* o) { o->line_search_sufficient_function_decrease = 0.5; },
-       p + "line_search_sufficient_function_decrease = 0.5 must be in the open interval (0, 0.5)."},
-      {"line_search_sufficient_function_decrease zero", [](O* o) { o->line_search_sufficient_function_decrease = 0.0; },
-       p + "line_search_sufficient_function_decrease = 0 must be in the open interval (0, 0.5)."},
+      {"line_search_sufficient_function_decrease half",
+       [](O* o) { o->line_search_sufficient_function_decrease = 0.5; },
+       p + "line_search_sufficient_function_decrease = 0.5 must be in the open "
+           "interval (0, 0.5)."},
+      {"line_search_sufficient_function_decrease zero",
+       [](O* o) { o->line_search_sufficient_function_decrease = 0.0; },
+       p + "line_search_sufficient_function_decrease = 0 must be in the open "
+           "interval (0, 0.5)."},
       {"min_contraction zero",
        [](O* o) { o->max_line_search_step_contraction = 0.0; },
        p + "max_line_search_step_contraction = 0 must be in the open interval "
@@ -189,10 +194,14 @@ std::vector<BrokenRule> BrokenRules() {
        },
        p + "min_line_search_step_contraction = 0.4 must be at least "
            "Solver::Options::max_line_search_step_contraction = 0.6."},
-      {"min_line_search_step_size zero", [](O* o) { o->min_line_search_step_size = 0.0; },
-       p + "min_line_search_step_size = 0 must be in the open interval (0, 1)."},
-      {"min_line_search_step_size one", [](O* o) { o->min_line_search_step_size = 1.0; },
-       p + "min_line_search_step_size = 1 must be in the open interval (0, 1)."},
+      {"min_line_search_step_size zero",
+       [](O* o) { o->min_line_search_step_size = 0.0; },
+       p + "min_line_search_step_size = 0 must be in the open interval (0, "
+           "1)."},
+      {"min_line_search_step_size one",
+       [](O* o) { o->min_line_search_step_size = 1.0; },
+       p + "min_line_search_step_size = 1 must be in the open interval (0, "
+           "1)."},
       {"null callback",
        [](O* o) {
          static NoOpCallback callback;

@@ -42,8 +42,9 @@ class ConstraintSet {
 
   /// True if D·z ∈ C ⟺ z ∈ C for every positive diagonal D (the zero set,
   /// an orthant): the solver may then rescale the block's outputs one by one
-  /// (Solver::Options::Expert::constraint_scaling_max_gradient) without changing the
-  /// problem. False (the default) keeps the block's outputs as they are.
+  /// (Solver::Options::Expert::constraint_scaling_max_gradient) without
+  /// changing the problem. False (the default) keeps the block's outputs as
+  /// they are.
   virtual bool IsInvariantUnderRowScaling() const { return false; }
 
   /// projection = Π_C(z), for z and projection of length `size`. May alias.

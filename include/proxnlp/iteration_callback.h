@@ -22,7 +22,8 @@ struct IterationSummary {
   /// F(x) at the new iterate.
   double cost = 0.0;
   /// Value of the pdAL merit function at the new iterate (of the scaled
-  /// problem when Solver::Options::Expert::objective_scaling_max_gradient applies).
+  /// problem when Solver::Options::Expert::objective_scaling_max_gradient
+  /// applies).
   double merit = 0.0;
   /// ∞-norm of the constraint violation c(x) − Π_C(c(x)) (bounds included).
   double primal_infeasibility = 0.0;

@@ -1,0 +1,89 @@
+#include "active_set_refinement.h"
+
+#include <vector>
+
+namespace proxnlp::internal {
+
+void RefineActiveSet(const NewtonStepOptions& options, const NewtonStep& newton,
+                     const MeritFunction& merit, const Subproblem& subproblem,
+                     const Iterate& iterate, Eigen::VectorXd* dx,
+                     Eigen::VectorXd* dlambda) {
+  using Vector = Eigen::VectorXd;
+  ConstraintProjector& projector = merit.projector();
+  const HardBounds& bounds = merit.bounds();
+  const std::vector<bool>& active = iterate.shifted.active;
+  const int m = static_cast<int>(active.size());
+  const int max_rounds = options.max_num_active_set_iterations;
+  if (max_rounds <= 0 || m == 0 || !projector.dense_blocks().empty()) return;
+  const double mu = subproblem.mu;
+  const NewtonSystem& system = newton.system();
+  const Eigen::SparseMatrix<double>& jacobian =
+      system.jacobian(merit.evaluator().jacobian());
+  KktSolver* kkt = newton.kkt();
+
+  const Vector first_dx = *dx;
+  const Vector first_dlambda = *dlambda;
+  std::vector<bool> model_active = active;
+  bool refined = false;
+  for (int round = 1; round <= max_rounds; ++round) {
+    const Vector shift = jacobian * *dx;
+    const Vector predicted = iterate.shifted.shifted + shift;
+    std::vector<bool> next_active;
+    projector.ComputeProxActiveSet(predicted, mu, &next_active);
+    Vector normal;
+    projector.ProxResidual(predicted, mu, &normal);
+    bounds.ClearRows(&next_active, &normal);
+    if (next_active == model_active) break;
+    model_active.swap(next_active);
+    int changed = 0;
+    for (int i = 0; i < m; ++i) changed += model_active[i] != active[i];
+    if (changed > options.max_num_active_set_changes) break;
+    Vector r_x, r_lambda;
+    ComputeNewtonResiduals(merit, subproblem, iterate, model_active,
+                           normal / mu, shift, &r_x, &r_lambda);
+    bounds.ZeroBindingCoordinates(&r_x);
+    // k changed rows are a change of rank ≤ 2k of the matrix the solver
+    // has factored, so GMRES preconditioned by that factor solves the round
+    // in at most 2k + 1 products (exact arithmetic), with no new
+    // factorisation (a refactorisation per round cost more than it saved
+    // on the pose graphs).
+    Vector round_dx, round_dlambda;
+    if (!kkt->SolveWithLastFactorization(
+            system.hessian(), jacobian, model_active, mu, r_x, r_lambda,
+            changed + options.max_num_active_set_changes, &round_dx,
+            &round_dlambda)) {
+      break;
+    }
+    // GMRES checks no inertia: the model must at least curve upwards along
+    // the step, (H + δI + J_AᵀJ_A/μ) positive on dx. GMRES leaves the
+    // binding coordinates at rounding level; they are fixed.
+    bounds.ZeroBindingCoordinates(&round_dx);
+    const Vector j_dx = jacobian * round_dx;
+    double curvature =
+        round_dx.dot(system.hessian().selfadjointView<Eigen::Lower>() *
+                     round_dx) +
+        kkt->last_factorization_regularization() * round_dx.squaredNorm();
+    for (int i = 0; i < m; ++i) {
+      if (model_active[i]) curvature += j_dx[i] * j_dx[i] / mu;
+    }
+    if (!(curvature > 0.0)) break;
+    // With hard bounds the round must not push a coordinate at its bound
+    // out of the box: the projection would hold it and bend the step the
+    // binding set was chosen for (the search then crawls).
+    if (bounds.PushesOutOfBox(iterate.x, round_dx)) break;
+    *dx = round_dx;
+    *dlambda = round_dlambda;
+    refined = true;
+  }
+  // The line search needs a descent direction, which the step from the
+  // current active set is by the inertia correction; a model step on a
+  // nonconvex piece need not be.
+  if (refined &&
+      !(merit.DirectionalDerivative(subproblem, iterate.shifted, iterate.lambda,
+                                    iterate.x, *dx, *dlambda) < 0.0)) {
+    *dx = first_dx;
+    *dlambda = first_dlambda;
+  }
+}
+
+}  // namespace proxnlp::internal

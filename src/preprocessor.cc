@@ -1,0 +1,198 @@
+#include "preprocessor.h"
+
+#include "bound_projection.h"
+#include "constraint_projector.h"
+#include "hard_bounds.h"
+#include "problem_impl.h"
+
+namespace proxnlp::internal {
+namespace {
+
+void FillProblemCounts(const Program& program, Solver::Summary* summary) {
+  summary->num_parameter_blocks = static_cast<int>(program.variables.size());
+  summary->num_parameters = program.num_ambient;
+  summary->num_effective_parameters = program.num_tangent;
+  summary->num_residual_blocks =
+      static_cast<int>(program.residual_blocks.size());
+  summary->num_residuals = program.num_residuals;
+  summary->num_objective_terms =
+      static_cast<int>(program.objective_terms.size());
+  summary->num_constraint_blocks = program.num_user_constraint_blocks;
+  summary->num_constraints = program.num_constraints;
+  summary->num_equality_constraints = program.num_equality_constraints;
+  summary->num_inequality_constraints = program.num_inequality_constraints;
+  summary->num_bound_constraints = program.num_bound_constraints;
+}
+
+KktSolverOptions TranslateKktSolverOptions(const Solver::Options& options,
+                                           LinearSolverType type) {
+  KktSolverOptions kkt;
+  kkt.type = type;
+  kkt.min_regularization = options.expert.min_regularization;
+  kkt.max_regularization = options.expert.max_regularization;
+  kkt.regularization_increase_factor =
+      options.expert.regularization_increase_factor;
+  kkt.max_num_refinement_steps = options.expert.max_num_refinement_steps;
+  return kkt;
+}
+
+// The multipliers kept in the problem's constraint blocks (from SetMultipliers
+// or the last Solve), one per row; bound rows start at 0.
+Eigen::VectorXd GatherMultipliers(const Program& program) {
+  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(program.num_constraints);
+  for (const FunctionBlock& block : program.constraint_blocks) {
+    if (block.source == nullptr) continue;
+    const std::vector<double>& multipliers = block.source->multipliers();
+    for (int k = 0; k < block.num_rows; ++k) {
+      lambda[block.row_offset + k] = multipliers[k];
+    }
+  }
+  return lambda;
+}
+
+}  // namespace
+
+MinimizerOptions TranslateMinimizerOptions(const Solver::Options& options,
+                                           const NlpScaling& scaling) {
+  const Solver::Options::Expert& expert = options.expert;
+  MinimizerOptions out;
+
+  OuterLoopOptions& outer = out.outer_loop;
+  outer.mu_init = options.mu_init;
+  outer.mu_min = options.mu_min;
+  outer.mu_update_factor = expert.mu_update_factor;
+  outer.mu_success_factor = expert.mu_success_factor;
+  outer.mu_keep_progress_ratio = expert.mu_keep_progress_ratio;
+  outer.eta_init = expert.eta_init;
+  outer.omega_init = expert.omega_init;
+  outer.eta_exponent = expert.eta_exponent;
+  outer.omega_exponent = expert.omega_exponent;
+  outer.primal_tolerance = options.primal_tolerance;
+  outer.scaled_dual_tolerance = scaling.ToScaledDual(options.dual_tolerance);
+  outer.dual_tolerance = options.dual_tolerance;
+  outer.rho = options.rho;
+
+  NewtonStepOptions& newton = out.newton_step;
+  newton.rho = options.rho;
+  newton.max_step_to_iterate_ratio = expert.max_step_to_iterate_ratio;
+  newton.min_step_regularization = expert.min_step_regularization;
+  newton.max_regularization = expert.max_regularization;
+  newton.max_num_active_set_iterations = expert.max_num_active_set_iterations;
+  newton.max_num_active_set_changes = expert.max_num_active_set_changes;
+  newton.max_num_binding_set_resolves = expert.max_num_binding_set_resolves;
+
+  StepSearchOptions& search = out.step_search;
+  search.line_search.armijo_c1 =
+      options.line_search_sufficient_function_decrease;
+  search.line_search.min_contraction = options.max_line_search_step_contraction;
+  search.line_search.max_contraction = options.min_line_search_step_contraction;
+  search.line_search.min_step_size = options.min_line_search_step_size;
+  search.line_search.max_bends = expert.max_num_second_order_corrections;
+  search.nonmonotone_memory = expert.line_search_nonmonotone_memory;
+
+  TerminationOptions& termination = out.termination;
+  termination.max_num_iterations = options.max_num_iterations;
+  termination.max_solver_time_in_seconds = options.max_solver_time_in_seconds;
+  termination.primal_tolerance = options.primal_tolerance;
+  termination.dual_tolerance = options.dual_tolerance;
+  termination.function_tolerance = options.function_tolerance;
+  termination.progress_to_stdout = options.minimizer_progress_to_stdout;
+  termination.callbacks = options.callbacks;
+
+  out.infeasibility.primal_tolerance = options.primal_tolerance;
+  out.infeasibility.mu_min = options.mu_min;
+  out.rho = options.rho;
+  out.hard_parameter_bounds = options.hard_parameter_bounds;
+  out.quasi_newton =
+      options.hessian_approximation == HessianApproximation::BFGS;
+  out.update_state_every_iteration = options.update_state_every_iteration;
+  return out;
+}
+
+LinearSolverType ResolveLinearSolverType(const Solver::Options& options,
+                                         const Program& program) {
+  if (options.linear_solver_type != LinearSolverType::AUTO) {
+    return options.linear_solver_type;
+  }
+  const bool quasi_newton =
+      options.hessian_approximation == HessianApproximation::BFGS;
+  return (quasi_newton || program.num_tangent + program.num_constraints <=
+                              options.expert.max_dense_kkt_size)
+             ? LinearSolverType::DENSE_LDLT
+             : LinearSolverType::SPARSE_CHOLESKY;
+}
+
+bool Preprocess(const Solver::Options& options, Problem* problem,
+                PreprocessedProblem* out, Solver::Summary* summary,
+                std::string* error) {
+  std::string reason;
+  if (!options.IsValid(&reason)) {
+    *error = "Invalid options: " + reason;
+    return false;
+  }
+  if (!problem->IsValid(&reason)) {
+    *error = "Invalid problem: " + reason;
+    return false;
+  }
+  Program& program = out->program;
+  if (!BuildProgram(problem, &program, &reason)) {
+    *error = "Invalid problem: " + reason;
+    return false;
+  }
+  FillProblemCounts(program, summary);
+  out->linear_solver_type = ResolveLinearSolverType(options, program);
+  summary->linear_solver_type_used = out->linear_solver_type;
+  summary->num_threads_used = options.num_threads;
+
+  EvaluatorOptions evaluator_options;
+  evaluator_options.hessian_approximation = options.hessian_approximation;
+  evaluator_options.num_threads = options.num_threads;
+  evaluator_options.dense_hessian =
+      options.hessian_approximation == HessianApproximation::BFGS;
+  out->evaluator = std::make_unique<Evaluator>(program, evaluator_options);
+  Evaluator& evaluator = *out->evaluator;
+
+  // Start inside the parameter bounds (Euclidean variables), where the
+  // functions are meant to be evaluated, hard or not.
+  out->user_state.resize(program.num_ambient);
+  GatherState(program, out->user_state.data());
+  out->x0 = out->user_state;
+  BoundProjection(program).Project(&out->x0);
+  out->lambda0 = GatherMultipliers(program);
+  HardBounds(program, options.hard_parameter_bounds).ZeroRows(&out->lambda0);
+
+  out->kkt_solver = KktSolver::Create(
+      TranslateKktSolverOptions(options, out->linear_solver_type),
+      evaluator.hessian(), evaluator.jacobian(), &reason);
+  if (out->kkt_solver == nullptr) {
+    *error = "Linear solver setup failed: " + reason;
+    return false;
+  }
+
+  NlpScalingOptions scaling_options;
+  scaling_options.objective_max_gradient =
+      options.expert.objective_scaling_max_gradient;
+  scaling_options.constraint_max_gradient =
+      options.expert.constraint_scaling_max_gradient;
+  if (NlpScaling::MayApply(scaling_options, program)) {
+    if (!evaluator.EvaluateDerivatives(out->x0.data(), out->lambda0, &reason)) {
+      *error = "Evaluation at the initial point failed: " + reason;
+      return false;
+    }
+    out->scaling = NlpScaling::Compute(
+        scaling_options, program, ConstraintProjector(program).has_penalties(),
+        evaluator.gradient(), evaluator.jacobian());
+    evaluator.set_objective_scale(out->scaling.objective_scale());
+    if (out->scaling.constraint_scales().size() > 0) {
+      evaluator.set_constraint_scales(out->scaling.constraint_scales());
+    }
+    out->lambda0 = out->scaling.ToScaledMultipliers(out->lambda0);
+  }
+  summary->objective_scale = out->scaling.objective_scale();
+  summary->num_scaled_constraints = out->scaling.num_scaled_constraints();
+  summary->min_constraint_scale = out->scaling.min_constraint_scale();
+  out->options = TranslateMinimizerOptions(options, out->scaling);
+  return true;
+}
+
+}  // namespace proxnlp::internal

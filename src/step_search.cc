@@ -1,0 +1,200 @@
+#include "step_search.h"
+
+#include <algorithm>
+#include <functional>
+#include <limits>
+#include <utility>
+
+#include "line_search.h"
+
+namespace proxnlp::internal {
+namespace {
+
+double InfNorm(const Eigen::VectorXd& v) {
+  return v.size() == 0 ? 0.0 : v.lpNorm<Eigen::Infinity>();
+}
+
+// GMRES iterations of the second-order correction's solve: the system
+// factored for the step differs from this one at most in the rows the
+// active-set rounds changed.
+constexpr int kSecondOrderGmresIterations = 10;
+
+}  // namespace
+
+StepSearch::StepSearch(const StepSearchOptions& options, Evaluator* evaluator,
+                       const MeritFunction& merit)
+    : options_(options), evaluator_(evaluator), merit_(merit) {}
+
+void StepSearch::StartSubproblem() {
+  recent_merits_.clear();
+  monotone_ = false;
+}
+
+void StepSearch::Remember(double merit) {
+  if (options_.nonmonotone_memory <= 0) return;
+  recent_merits_.push_back(merit);
+  if (static_cast<int>(recent_merits_.size()) > options_.nonmonotone_memory) {
+    recent_merits_.pop_front();
+  }
+}
+
+bool StepSearch::ComputeSecondOrderCorrection(
+    const NewtonStep& newton, const Subproblem& subproblem,
+    const Iterate& iterate, const Vector& c, const Vector& c_full,
+    const Vector& dx, Vector* correction, Vector* correction_dlambda) const {
+  const Vector error = c_full - c - evaluator_->jacobian() * dx;
+  const int m = static_cast<int>(c.size());
+  Vector r_lambda = Vector::Zero(m);
+  bool curved = false;
+  for (int i = 0; i < m; ++i) {
+    if (!iterate.shifted.active[i]) continue;
+    r_lambda[i] = error[i];
+    curved = curved || error[i] != 0.0;
+  }
+  if (!curved) return false;
+  const NewtonSystem& system = newton.system();
+  if (!newton.kkt()->SolveWithLastFactorization(
+          system.hessian(), system.jacobian(evaluator_->jacobian()),
+          iterate.shifted.active, subproblem.mu, Vector::Zero(dx.size()),
+          r_lambda, kSecondOrderGmresIterations, correction,
+          correction_dlambda)) {
+    return false;
+  }
+  merit_.bounds().ZeroBindingCoordinates(correction);
+  return correction->allFinite() && InfNorm(*correction) <= InfNorm(dx);
+}
+
+bool StepSearch::Search(const NewtonStep& newton, const Subproblem& subproblem,
+                        const Iterate& iterate, const Vector& c,
+                        const Vector& dx, const Vector& dlambda, StepInfo* step,
+                        std::string* failure) {
+  const HardBounds& bounds = merit_.bounds();
+  const ConstraintProjector& projector = merit_.projector();
+  const Vector& x = iterate.x;
+  const Vector& lambda = iterate.lambda;
+  // With hard bounds the search runs along the projected path, which
+  // EnsureProjectedDescent made a descent path; the test keeps the
+  // unprojected slope, the stricter one (docs/algorithm.md).
+  const double directional_derivative = merit_.DirectionalDerivative(
+      subproblem, iterate.shifted, lambda, x, dx, dlambda);
+  const double merit0 =
+      merit_.Value(subproblem, evaluator_->cost(), c, lambda, x);
+
+  trial_x_.resize(x.size());
+  Vector c_trial;
+  // Why the last rejected trial was rejected, for the failure message.
+  std::string trial_error;
+  // The correction d of the curved path x ⊕ (α dx + α² d), λ + α dλ +
+  // α² dλ_d; empty on the straight path.
+  Vector correction, correction_dlambda;
+  auto path_step = [&](double alpha) {
+    Vector scaled_step = alpha * dx;
+    if (correction.size() > 0) scaled_step += (alpha * alpha) * correction;
+    return scaled_step;
+  };
+  // The merit at the last trial, which is the accepted one on success.
+  double trial_merit = 0.0;
+  auto merit_at = [&](double alpha) {
+    double cost_trial = 0.0;
+    const Vector scaled_step = path_step(alpha);
+    if (!evaluator_->Plus(x.data(), scaled_step.data(), trial_x_.data())) {
+      trial_error = "Plus gave a non-finite or invalid point";
+      return std::numeric_limits<double>::infinity();
+    }
+    // The search runs along the projected path Π_box(x + α dx).
+    bounds.Project(&trial_x_);
+    if (!evaluator_->EvaluateValues(trial_x_.data(), &cost_trial, &c_trial,
+                                    &trial_error)) {
+      return std::numeric_limits<double>::infinity();
+    }
+    trial_lambda_ = lambda + alpha * dlambda;
+    if (correction.size() > 0) {
+      trial_lambda_ += (alpha * alpha) * correction_dlambda;
+    }
+    trial_merit =
+        merit_.Value(subproblem, cost_trial, c_trial, trial_lambda_, trial_x_);
+    return trial_merit;
+  };
+  // Second-order correction: when the full step fails, usually because the
+  // constraints curve away from their linearisation (the Maratos effect),
+  // the search bends the path by α² d, which cancels that curvature's
+  // error at α = 1 and keeps the slope at α = 0. Each bend adds the
+  // correction of the error left at the last corrected full step, as
+  // IPOPT's repeated second-order corrections do.
+  std::function<bool()> bend;
+  if (options_.line_search.max_bends > 0 && c.size() > 0 &&
+      !projector.has_penalties() && projector.dense_blocks().empty()) {
+    bend = [&] {
+      Vector more, more_dlambda;
+      if (!ComputeSecondOrderCorrection(newton, subproblem, iterate, c, c_trial,
+                                        dx, &more, &more_dlambda)) {
+        return false;
+      }
+      if (correction.size() == 0) {
+        correction = std::move(more);
+        correction_dlambda = std::move(more_dlambda);
+      } else {
+        correction += more;
+        correction_dlambda += more_dlambda;
+      }
+      return true;
+    };
+  }
+  // Nonmonotone test (Grippo, Lampariello and Lucidi): compare with the
+  // largest merit of the last few iterations of this subproblem, so that
+  // full Newton steps along curved constraints are not cut short.
+  double reference = -std::numeric_limits<double>::infinity();
+  if (!monotone_) {
+    for (double merit : recent_merits_) reference = std::max(reference, merit);
+  }
+  const LineSearchResult search =
+      ArmijoBacktracking(options_.line_search, merit0, directional_derivative,
+                         reference, merit_at, bend);
+  Remember(merit0);
+  // Without augmented-Lagrangian rows the nonmonotone test has no curved
+  // constraint to let full steps through, and an increase it accepts on a
+  // step the box cuts comes from the projection's kink: after one such
+  // increase the subproblem goes on with the monotone test
+  // (docs/algorithm.md, "The line search").
+  if (bounds.only_bound_rows() && !monotone_ && search.step_size > 0.0 &&
+      trial_merit > merit0) {
+    Vector full_step(x.size());
+    monotone_ = evaluator_->Plus(x.data(), dx.data(), full_step.data()) &&
+                bounds.Project(&full_step);
+  }
+  num_evaluations_ += search.num_evaluations;
+  step->line_search_evaluations = search.num_evaluations;
+  if (search.step_size == 0.0) {
+    *failure = "Line search failed: every trial point down to step " +
+               std::to_string(options_.line_search.min_step_size) +
+               " failed to evaluate or was not finite (last: " + trial_error +
+               ").";
+    return false;
+  }
+  step->step_size = search.step_size;
+  step->step_norm = InfNorm(path_step(search.step_size));
+  return true;
+}
+
+bool StepSearch::Retreat(const Vector& x_old, const Vector& lambda_old,
+                         const Vector& dx, const Vector& dlambda,
+                         StepInfo* step, Vector* x, Vector* lambda,
+                         std::string* error) {
+  for (double alpha = 0.5 * step->step_size;; alpha *= 0.5) {
+    // Below the smallest step, the current iterate is the last try.
+    if (alpha < options_.line_search.min_step_size) alpha = 0.0;
+    const Vector scaled_step = alpha * dx;
+    if (evaluator_->Plus(x_old.data(), scaled_step.data(), x->data())) {
+      merit_.bounds().Project(x);
+      *lambda = lambda_old + alpha * dlambda;
+      if (evaluator_->EvaluateDerivatives(x->data(), *lambda, error)) {
+        step->step_size = alpha;
+        step->step_norm = alpha * InfNorm(dx);
+        return true;
+      }
+    }
+    if (alpha == 0.0) return false;
+  }
+}
+
+}  // namespace proxnlp::internal

@@ -1,0 +1,84 @@
+// The search along a Newton step: Armijo backtracking on the pdAL merit
+// (nonmonotone, over the last iterations of the subproblem), along the
+// second-order-corrected path when the full step fails, projected onto the
+// box of hard bounds; and the retreat to a point whose derivatives evaluate
+// when the accepted one's do not.
+
+#ifndef PROXNLP_SRC_STEP_SEARCH_H_
+#define PROXNLP_SRC_STEP_SEARCH_H_
+
+#include <deque>
+#include <string>
+
+#include "Eigen/Core"
+#include "evaluator.h"
+#include "merit_function.h"
+#include "minimizer_options.h"
+#include "newton_step.h"
+
+namespace proxnlp::internal {
+
+class StepSearch {
+ public:
+  using Vector = Eigen::VectorXd;
+
+  StepSearch(const StepSearchOptions& options, Evaluator* evaluator,
+             const MeritFunction& merit);
+
+  // The merit changed with μ or λ_e: the nonmonotone memory and the
+  // monotone switch start again.
+  void StartSubproblem();
+
+  // Searches from `iterate` (constraints c, evaluated by the evaluator)
+  // along (dx, dλ). On success trial_x() and trial_lambda() hold the
+  // accepted point and `step` its size, norm and evaluations. False, with
+  // `failure`, when no trial point evaluates.
+  bool Search(const NewtonStep& newton, const Subproblem& subproblem,
+              const Iterate& iterate, const Vector& c, const Vector& dx,
+              const Vector& dlambda, StepInfo* step, std::string* failure);
+  const Vector& trial_x() const { return trial_x_; }
+  const Vector& trial_lambda() const { return trial_lambda_; }
+
+  // The derivatives failed at the point the search accepted (whose values
+  // did evaluate): tries shorter steps from (x_old, λ_old), then x_old
+  // itself, until the derivatives evaluate, leaving the evaluator there and
+  // the point in (x, λ). A function that fails only now and then is then
+  // stepped around instead of ending the solve; a point that never
+  // evaluates is never accepted. False when nothing evaluates.
+  bool Retreat(const Vector& x_old, const Vector& lambda_old, const Vector& dx,
+               const Vector& dlambda, StepInfo* step, Vector* x, Vector* lambda,
+               std::string* error);
+
+  int num_evaluations() const { return num_evaluations_; }
+
+ private:
+  // The second-order correction (d, dλ_d) of the full step dx, from the
+  // constraints c_full at its end: J d − μ dλ_d = −(c_full − c − J dx) on
+  // the active rows, H d + J_Aᵀ dλ_d = 0, solved with the step's
+  // factorisation. False when there is nothing to correct or the
+  // correction is longer than the step (the quadratic model of c along dx
+  // then says nothing about the full step).
+  bool ComputeSecondOrderCorrection(const NewtonStep& newton,
+                                    const Subproblem& subproblem,
+                                    const Iterate& iterate, const Vector& c,
+                                    const Vector& c_full, const Vector& dx,
+                                    Vector* correction,
+                                    Vector* correction_dlambda) const;
+  // Remembers the merit at the start of a search for the nonmonotone test.
+  void Remember(double merit);
+
+  const StepSearchOptions options_;
+  Evaluator* const evaluator_;
+  const MeritFunction& merit_;
+  Vector trial_x_;
+  Vector trial_lambda_;
+  // Merits at the last iterations of the current subproblem.
+  std::deque<double> recent_merits_;
+  // The rest of the current subproblem uses the monotone test.
+  bool monotone_ = false;
+  int num_evaluations_ = 0;
+};
+
+}  // namespace proxnlp::internal
+
+#endif  // PROXNLP_SRC_STEP_SEARCH_H_

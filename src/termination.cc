@@ -1,0 +1,148 @@
+#include "termination.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+namespace proxnlp::internal {
+namespace {
+
+double Now() {
+  return std::chrono::duration<double>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+}  // namespace
+
+Termination::Termination(const TerminationOptions& options, double start_time)
+    : options_(options),
+      start_time_(start_time),
+      previous_iteration_end_(Now()) {}
+
+const IterationSummary& Termination::Record(const IterateReport& report) {
+  const double now = Now();
+  IterationSummary row;
+  row.iteration = report.iteration;
+  row.outer_iteration = report.outer_iteration;
+  row.cost = report.cost;
+  row.merit = report.merit;
+  row.primal_infeasibility = report.violation;
+  row.dual_infeasibility = report.kkt.dual;
+  row.step_norm = report.step.step_norm;
+  row.step_size = report.step.step_size;
+  row.regularization = report.step.regularization;
+  row.mu = report.mu;
+  row.line_search_evaluations = report.step.line_search_evaluations;
+  row.iteration_time_in_seconds = now - previous_iteration_end_;
+  row.cumulative_time_in_seconds = now - start_time_;
+  previous_iteration_end_ = now;
+  last_complementarity_ = report.kkt.complementarity;
+  iterations_.push_back(row);
+
+  if (options_.progress_to_stdout) {
+    if (row.iteration == 0) {
+      std::printf(
+          "iter      cost         primal      dual        mu        "
+          "step      reg       outer  time\n");
+    }
+    std::printf("%4d  % .6e  %.2e  %.2e  %.2e  %.2e  %.2e  %4d  %.2e\n",
+                row.iteration, row.cost, row.primal_infeasibility,
+                row.dual_infeasibility, row.mu, row.step_size,
+                row.regularization, row.outer_iteration,
+                row.cumulative_time_in_seconds);
+  }
+  return iterations_.back();
+}
+
+bool Termination::Converged(double scaled_cost,
+                            bool function_tolerance_applies) {
+  const IterationSummary& row = iterations_.back();
+  std::string message;
+  if (row.primal_infeasibility <= options_.primal_tolerance &&
+      last_complementarity_ <= options_.primal_tolerance &&
+      row.dual_infeasibility <= options_.dual_tolerance) {
+    message = "Primal and dual infeasibility below tolerance.";
+  } else {
+    // Only full steps count, since a step the line search cut short changes
+    // the cost little for another reason.
+    const double change = std::abs(previous_scaled_cost_ - scaled_cost);
+    const double previous = previous_scaled_cost_;
+    previous_scaled_cost_ = scaled_cost;
+    if (!(function_tolerance_applies && options_.function_tolerance > 0.0 &&
+          row.iteration > 0 && row.step_size == 1.0 &&
+          change <= options_.function_tolerance * std::abs(previous))) {
+      return false;
+    }
+    const double relative = previous == 0.0 ? 0.0 : change / std::abs(previous);
+    message = "Function tolerance reached: |cost change| / |cost| = " +
+              std::to_string(relative) + " <= function_tolerance.";
+  }
+  End(TerminationType::CONVERGENCE, message);
+  if (before_callbacks_ && !options_.callbacks.empty()) before_callbacks_();
+  for (IterationCallback* callback : options_.callbacks) (*callback)(row);
+  return true;
+}
+
+bool Termination::StopRequested() {
+  const IterationSummary& row = iterations_.back();
+  if (before_callbacks_ && !options_.callbacks.empty()) before_callbacks_();
+  for (IterationCallback* callback : options_.callbacks) {
+    const CallbackReturnType answer = (*callback)(row);
+    if (answer == ceres::SOLVER_ABORT) {
+      End(TerminationType::USER_FAILURE,
+          "User callback returned SOLVER_ABORT.");
+      return true;
+    }
+    if (answer == ceres::SOLVER_TERMINATE_SUCCESSFULLY) {
+      End(TerminationType::USER_SUCCESS,
+          "User callback returned SOLVER_TERMINATE_SUCCESSFULLY.");
+      return true;
+    }
+  }
+  if (row.iteration >= options_.max_num_iterations) {
+    End(TerminationType::NO_CONVERGENCE,
+        "Maximum number of iterations reached.");
+    return true;
+  }
+  if (row.cumulative_time_in_seconds >= options_.max_solver_time_in_seconds) {
+    End(TerminationType::NO_CONVERGENCE, "Maximum solver time reached.");
+    return true;
+  }
+  return false;
+}
+
+void Termination::End(TerminationType type, const std::string& message) {
+  ended_ = true;
+  type_ = type;
+  message_ = message;
+}
+
+void Termination::WriteSummary(double initial_cost, int num_outer_iterations,
+                               int num_line_search_evaluations,
+                               const LinearSolverStatistics& linear_solver,
+                               Solver::Summary* summary) const {
+  summary->termination_type = type_;
+  summary->message = message_;
+  summary->initial_cost = initial_cost;
+  summary->iterations = iterations_;
+  if (!iterations_.empty()) {
+    const IterationSummary& last = iterations_.back();
+    summary->num_iterations = last.iteration;
+    summary->final_cost = last.cost;
+    summary->primal_infeasibility = last.primal_infeasibility;
+    summary->dual_infeasibility = last.dual_infeasibility;
+    summary->complementarity = last_complementarity_;
+    summary->final_mu = last.mu;
+  }
+  summary->num_outer_iterations = num_outer_iterations;
+  summary->num_line_search_evaluations = num_line_search_evaluations;
+  summary->num_factorizations = linear_solver.num_factorizations;
+  summary->num_condensed_linear_solves =
+      linear_solver.num_condensed_linear_solves;
+  summary->num_full_kkt_linear_solves =
+      linear_solver.num_full_kkt_linear_solves;
+  summary->linear_solver_time_in_seconds = linear_solver.time_in_seconds;
+}
+
+}  // namespace proxnlp::internal

@@ -1,0 +1,92 @@
+// How a solve ends. The minimizer records each iterate here (the iteration
+// log, the progress printout), asks here whether the iterate ends the solve
+// (convergence, the user's callbacks, the iteration and time budgets) and
+// reports here the ways a solve fails; this is also the one place that
+// writes the minimizer's part of the Summary.
+
+#ifndef PROXNLP_SRC_TERMINATION_H_
+#define PROXNLP_SRC_TERMINATION_H_
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "kkt_residuals.h"
+#include "minimizer_options.h"
+#include "newton_step.h"
+#include "proxnlp/iteration_callback.h"
+#include "proxnlp/solver.h"
+#include "proxnlp/types.h"
+
+namespace proxnlp::internal {
+
+// What the minimizer measured at one iterate, in the user's units.
+struct IterateReport {
+  int iteration = 0;
+  int outer_iteration = 0;
+  double cost = 0.0;   // F (+ penalties)
+  double merit = 0.0;  // of the scaled problem
+  double violation = 0.0;
+  KktResiduals kkt;
+  double mu = 0.0;
+  StepInfo step;  // the step that led here
+};
+
+class Termination {
+ public:
+  // `start_time` is the Solve's start (steady clock, seconds).
+  Termination(const TerminationOptions& options, double start_time);
+
+  // Called before every callback (Options::update_state_every_iteration).
+  void set_before_callbacks(std::function<void()> before_callbacks) {
+    before_callbacks_ = std::move(before_callbacks);
+  }
+
+  // Appends the iterate's row to the log (and stdout); returns it.
+  const IterationSummary& Record(const IterateReport& report);
+
+  // True, after ending with CONVERGENCE, when the last recorded iterate
+  // meets the tolerances, or, where `function_tolerance_applies` (no
+  // augmented-Lagrangian row: the cost is the merit), when the full step
+  // that led to it changed the (scaled) cost by at most function_tolerance
+  // of it, as ceres::Solve decides. The callbacks see the converged iterate
+  // too; there is nothing left for their answer to stop.
+  bool Converged(double scaled_cost, bool function_tolerance_applies);
+
+  // True, after ending, when a callback asks to stop or the iteration or
+  // time budget is spent.
+  bool StopRequested();
+
+  // Ends the solve with `type` (FAILURE, INFEASIBLE) and `message`.
+  void End(TerminationType type, const std::string& message);
+
+  bool ended() const { return ended_; }
+  TerminationType type() const { return type_; }
+  const std::string& message() const { return message_; }
+  const std::vector<IterationSummary>& iterations() const {
+    return iterations_;
+  }
+
+  // The minimizer's part of the Summary: termination, final values, the
+  // log, and the counts of the steps.
+  void WriteSummary(double initial_cost, int num_outer_iterations,
+                    int num_line_search_evaluations,
+                    const LinearSolverStatistics& linear_solver,
+                    Solver::Summary* summary) const;
+
+ private:
+  const TerminationOptions options_;
+  const double start_time_;
+  std::function<void()> before_callbacks_;
+  std::vector<IterationSummary> iterations_;
+  double last_complementarity_ = -1.0;
+  double previous_iteration_end_;
+  double previous_scaled_cost_ = 0.0;
+  bool ended_ = false;
+  TerminationType type_ = TerminationType::FAILURE;
+  std::string message_;
+};
+
+}  // namespace proxnlp::internal
+
+#endif  // PROXNLP_SRC_TERMINATION_H_
