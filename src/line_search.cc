@@ -57,8 +57,8 @@ LineSearchResult ArmijoBacktracking(const LineSearchOptions& options,
     // A minimiser below the lower safeguard means the polynomial model is
     // poor, typically because a constraint becomes active inside the step
     // and the merit has a kink there; plain halving then stays closer to
-    // the kink than the clamp would (the README example: 18 → 9
-    // iterations).
+    // the kink than the clamp would (docs/algorithm.md, "The line
+    // search").
     if (finite && interpolated < options.min_contraction * alpha) {
       interpolated = options.max_contraction * alpha;
     }
