@@ -86,8 +86,9 @@ struct Solver {
       /// to blocks with a non-diagonal projection Jacobian (cones).
       int max_num_active_set_iterations = 5;
       /// The rounds stop once the model's active set differs from the
-      /// iterate's in more rows than this; GMRES gets this many iterations
-      /// beyond the 2k + 1 that k changed rows need in exact arithmetic.
+      /// iterate's in more rows than this. A round with k changed rows is a
+      /// change of rank ≤ 2k of the factored matrix, which GMRES solves in
+      /// 2k + 1 iterations in exact arithmetic; it is given k + this many.
       int max_num_active_set_changes = 20;
       /// With hard_parameter_bounds: re-solves of one step whose set of
       /// coordinates held at their bound changed (a coordinate the step
@@ -260,10 +261,10 @@ struct Solver {
     /// Final penalty parameter μ.
     double final_mu = -1.0;
     /// The objective scale s the solver worked with (1 when unscaled; see
-    /// Options::objective_scaling_max_gradient).
+    /// Options::Expert::objective_scaling_max_gradient).
     double objective_scale = 1.0;
     /// Constraint outputs the solver rescaled (see
-    /// Options::constraint_scaling_max_gradient).
+    /// Options::Expert::constraint_scaling_max_gradient).
     int num_scaled_constraints = 0;
     /// The smallest scale d_i applied to a constraint output (1 when none).
     double min_constraint_scale = 1.0;
