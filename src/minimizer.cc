@@ -54,8 +54,8 @@ class PdalMinimizer {
         termination_(options.termination, start_time),
         infeasibility_(options.infeasibility) {}
 
-  void Run(const Vector& x0, const Vector& lambda0, Solver::Summary* summary,
-           MinimizerResult* result);
+  void Run(const Vector& x0, const Vector& lambda0, bool start_evaluated,
+           Solver::Summary* summary, MinimizerResult* result);
 
  private:
   bool Evaluate(std::string* error) {
@@ -179,7 +179,8 @@ bool PdalMinimizer::UpdateSubproblem(const Vector& c, double violation,
 }
 
 void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
-                        Solver::Summary* summary, MinimizerResult* result) {
+                        bool start_evaluated, Solver::Summary* summary,
+                        MinimizerResult* result) {
   iterate_.x = x0;
   iterate_.lambda = lambda0;
   outer_ = std::make_unique<BclOuterLoop>(options_.outer_loop, lambda0, x0);
@@ -189,7 +190,7 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
   }
   double initial_cost = -1.0;
   std::string error;
-  if (!Evaluate(&error)) {
+  if (!start_evaluated && !Evaluate(&error)) {
     termination_.End(TerminationType::FAILURE,
                      "Evaluation at the initial point failed: " + error);
   } else {
@@ -309,11 +310,11 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
 void Minimize(const MinimizerOptions& options, const Program& program,
               Evaluator* evaluator, KktSolver* kkt, const NlpScaling& scaling,
               const Eigen::VectorXd& x0, const Eigen::VectorXd& lambda0,
-              double start_time_in_seconds, Solver::Summary* summary,
-              MinimizerResult* result) {
+              bool start_evaluated, double start_time_in_seconds,
+              Solver::Summary* summary, MinimizerResult* result) {
   PdalMinimizer minimizer(options, program, evaluator, kkt, scaling,
                           start_time_in_seconds);
-  minimizer.Run(x0, lambda0, summary, result);
+  minimizer.Run(x0, lambda0, start_evaluated, summary, result);
 }
 
 }  // namespace proxnlp::internal

@@ -27,12 +27,13 @@ struct MinimizerResult {
 // the scaled problem's multipliers lambda0, with the evaluator applying
 // `scaling` and `kkt` created for the evaluator's patterns. Writes the
 // minimizer's part of `summary` (termination, final values, iterations,
-// counts).
+// counts). With `start_evaluated` the evaluator already holds its
+// evaluation at (x0, lambda0).
 void Minimize(const MinimizerOptions& options, const Program& program,
               Evaluator* evaluator, KktSolver* kkt, const NlpScaling& scaling,
               const Eigen::VectorXd& x0, const Eigen::VectorXd& lambda0,
-              double start_time_in_seconds, Solver::Summary* summary,
-              MinimizerResult* result);
+              bool start_evaluated, double start_time_in_seconds,
+              Solver::Summary* summary, MinimizerResult* result);
 
 }  // namespace proxnlp::internal
 

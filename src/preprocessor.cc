@@ -187,6 +187,8 @@ bool Preprocess(const Solver::Options& options, Problem* problem,
       evaluator.set_constraint_scales(out->scaling.constraint_scales());
     }
     out->lambda0 = out->scaling.ToScaledMultipliers(out->lambda0);
+    out->start_evaluated = out->scaling.objective_scale() == 1.0 &&
+                           out->scaling.constraint_scales().size() == 0;
   }
   summary->objective_scale = out->scaling.objective_scale();
   summary->num_scaled_constraints = out->scaling.num_scaled_constraints();

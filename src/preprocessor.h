@@ -41,6 +41,10 @@ struct PreprocessedProblem {
   // problem's starting multipliers (hard-bound rows 0).
   Eigen::VectorXd x0;
   Eigen::VectorXd lambda0;
+  // The evaluator holds its evaluation at (x0, lambda0), made to decide the
+  // scaling, which changed nothing: the minimizer need not evaluate there
+  // again (a user function is called as often as it needs to be).
+  bool start_evaluated = false;
 };
 
 // The minimizer's options for `program` (hard bounds, AUTO and the scaled

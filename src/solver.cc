@@ -66,10 +66,11 @@ void Solve(const Solver::Options& options, Problem* problem,
   summary->preprocessor_time_in_seconds = minimizer_start - start;
 
   internal::MinimizerResult result;
-  internal::Minimize(
-      preprocessed.options, preprocessed.program, preprocessed.evaluator.get(),
-      preprocessed.kkt_solver.get(), preprocessed.scaling, preprocessed.x0,
-      preprocessed.lambda0, start, summary, &result);
+  internal::Minimize(preprocessed.options, preprocessed.program,
+                     preprocessed.evaluator.get(),
+                     preprocessed.kkt_solver.get(), preprocessed.scaling,
+                     preprocessed.x0, preprocessed.lambda0,
+                     preprocessed.start_evaluated, start, summary, &result);
   summary->minimizer_time_in_seconds = Now() - minimizer_start;
   summary->evaluation_time_in_seconds =
       preprocessed.evaluator->time_in_seconds();
