@@ -55,12 +55,12 @@ struct KktSolverOptions {
 
 // The values of δ the inertia correction tries, in order, as IPOPT's:
 // δ = 0 first, so that the exact Newton step is taken whenever the
-// curvature allows (a remembered δ that only decays by 3 per iteration made
-// the steps crawl for several iterations after one nonconvex point: HS 5,
-// 15, 92). After a failure at δ = 0 the next value is δ_prev/3 when that is
-// at least min_regularization (the needed δ usually changes slowly between
-// Newton iterations), min_regularization otherwise; after a failure at
-// δ > 0, δ grows by regularization_increase_factor, or by the larger
+// curvature allows (a remembered δ that only decays by 3 per iteration makes
+// the steps crawl for several iterations after one nonconvex point). After a
+// failure at δ = 0 the next value is δ_prev/3 when that is at least
+// min_regularization (the needed δ usually changes slowly between Newton
+// iterations), min_regularization otherwise; after a failure at δ > 0, δ grows
+// by regularization_increase_factor, or by the larger
 // first_regularization_increase_factor when there is no previous δ, since
 // then nothing is known about its size. The same sequence serves every
 // solver.
