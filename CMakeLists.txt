@@ -89,7 +89,8 @@ if(PROXNLP_BUILD_TESTS)
     line_search_test line_search_interpolation_test block_sparse_pattern_test
     problem_test program_test misuse_test fault_injection_test
     infeasibility_test infeasibility_detector_test stress_test
-    determinism_test preconditioned_gmres_test supernodal_cholesky_test)
+    determinism_test preconditioned_gmres_test supernodal_cholesky_test
+    cholmod_cholesky_test)
 endif()
 
 if(PROXNLP_BUILD_EXAMPLES)
