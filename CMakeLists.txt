@@ -90,7 +90,7 @@ if(PROXNLP_BUILD_TESTS)
     problem_test program_test misuse_test fault_injection_test
     infeasibility_test infeasibility_detector_test stress_test
     determinism_test preconditioned_gmres_test supernodal_cholesky_test
-    cholmod_cholesky_test)
+    cholmod_cholesky_test iterative_refinement_test)
 endif()
 
 if(PROXNLP_BUILD_EXAMPLES)

@@ -9,13 +9,10 @@
 #include <vector>
 
 #include "cholmod_cholesky.h"
+#include "iterative_refinement.h"
 
 namespace proxnlp::internal {
 namespace {
-
-double InfNorm(const Vector& v) {
-  return v.size() == 0 ? 0.0 : v.lpNorm<Eigen::Infinity>();
-}
 
 class CondensedKktSolver final : public KktSolver {
  public:
@@ -301,39 +298,24 @@ class CondensedKktSolver final : public KktSolver {
     Vector solution = -rhs;
     if (!ApplyInverse(jacobian, &solution)) return Outcome::kInaccurate;
 
-    // Refinement against K(δ), keeping the best iterate.
-    Vector residual;
-    MultiplyKkt(hessian, jacobian, mask_, mu_, delta, solution, &residual);
-    residual += rhs;
-    double residual_norm = InfNorm(residual);
-    const double scale = 1.0 + InfNorm(rhs);
-    const double target = options_.refinement_relative_tolerance * scale;
-    Vector candidate;
-    Vector candidate_residual;
-    int steps = 0;
-    while (residual_norm > target &&
-           steps < options_.max_num_refinement_steps) {
-      if (!ApplyInverse(jacobian, &residual)) break;
-      candidate = solution - residual;
-      MultiplyKkt(hessian, jacobian, mask_, mu_, delta, candidate,
-                  &candidate_residual);
-      candidate_residual += rhs;
-      const double candidate_norm = InfNorm(candidate_residual);
-      if (!(candidate_norm < residual_norm)) break;
-      ++steps;
-      solution.swap(candidate);
-      residual.swap(candidate_residual);
-      residual_norm = candidate_norm;
-    }
-    if (!(residual_norm <=
-          options_.condensed_acceptance_relative_tolerance * scale)) {
+    // Refinement against K(δ).
+    const RefinementResult refinement = RefineSolution(
+        [&](const Vector& v, Vector* out) {
+          MultiplyKkt(hessian, jacobian, mask_, mu_, delta, v, out);
+        },
+        [&](Vector* b) { return ApplyInverse(jacobian, b); }, rhs,
+        options_.refinement_relative_tolerance,
+        options_.max_num_refinement_steps, &solution);
+    if (!(refinement.residual_norm <=
+          options_.condensed_acceptance_relative_tolerance *
+              (1.0 + rhs.lpNorm<Eigen::Infinity>()))) {
       return Outcome::kInaccurate;
     }
     previous_regularization_ = delta;
     last_solve_ = LastSolve::kCondensed;
     stats->regularization = delta;
-    stats->num_refinement_steps = steps;
-    stats->residual_norm = residual_norm;
+    stats->num_refinement_steps = refinement.num_steps;
+    stats->residual_norm = refinement.residual_norm;
     stats->used_condensed_system = true;
     *dx = solution.head(n_);
     *dlambda = solution.tail(m_);

@@ -36,6 +36,7 @@
 #include "Eigen/SparseCholesky"
 #include "Eigen/SparseCore"
 #include "condensed_kkt_solver.h"
+#include "iterative_refinement.h"
 #include "preconditioned_gmres.h"
 
 namespace proxnlp::internal {
@@ -214,8 +215,8 @@ class KktSolverBase : public KktSolver {
           "the one the solver was created with.";
       return false;
     }
-    return ValidateKktSolveArguments(n_, m_, hessian, jacobian, active, mu,
-                                     r_x, r_lambda, dx, dlambda, error);
+    return ValidateKktSolveArguments(n_, m_, hessian, jacobian, active, mu, r_x,
+                                     r_lambda, dx, dlambda, error);
   }
 
   // Fills hessian_diagonal_ and, for each row of K, the largest magnitude of
@@ -310,37 +311,22 @@ class KktSolverBase : public KktSolver {
   }
 
   // Iterative refinement against K(δ) (see the comment at the top of the
-  // file for why not K(0)). Keeps the best iterate: refinement in working
-  // precision can stall or, for a badly conditioned unpivoted
-  // factorisation, make the residual grow.
+  // file for why not K(0)).
   void Refine(const SparseMatrix& hessian, const SparseMatrix& jacobian,
               double delta, const Vector& rhs, Vector* solution,
               KktSolveStats* stats) const {
-    const double tolerance = options_.refinement_relative_tolerance *
-                             (1.0 + rhs.lpNorm<Eigen::Infinity>());
-    Vector residual;
-    MultiplyKkt(hessian, jacobian, mask_, mu_, delta, *solution, &residual);
-    residual += rhs;
-    double residual_norm = residual.lpNorm<Eigen::Infinity>();
-
-    Vector candidate;
-    Vector candidate_residual;
-    while (residual_norm > tolerance &&
-           stats->num_refinement_steps < options_.max_num_refinement_steps) {
-      SolveInPlace(&residual);  // residual now holds the correction.
-      candidate = *solution - residual;
-      MultiplyKkt(hessian, jacobian, mask_, mu_, delta, candidate,
-                  &candidate_residual);
-      candidate_residual += rhs;
-      const double candidate_norm =
-          candidate_residual.lpNorm<Eigen::Infinity>();
-      if (!(candidate_norm < residual_norm)) break;
-      ++stats->num_refinement_steps;
-      solution->swap(candidate);
-      residual.swap(candidate_residual);
-      residual_norm = candidate_norm;
-    }
-    stats->residual_norm = residual_norm;
+    const RefinementResult refinement = RefineSolution(
+        [&](const Vector& v, Vector* out) {
+          MultiplyKkt(hessian, jacobian, mask_, mu_, delta, v, out);
+        },
+        [&](Vector* b) {
+          SolveInPlace(b);
+          return true;
+        },
+        rhs, options_.refinement_relative_tolerance,
+        options_.max_num_refinement_steps, solution);
+    stats->num_refinement_steps = refinement.num_steps;
+    stats->residual_norm = refinement.residual_norm;
   }
 
   const KktSolverOptions options_;
