@@ -84,13 +84,15 @@ if(PROXNLP_BUILD_TESTS)
   # across targets named on the command line).
   add_custom_target(sanitize_ci_subset)
   add_dependencies(sanitize_ci_subset
-    kkt_solver_test condensed_kkt_solver_test constraint_set_test
+    kkt_solver_test kkt_solver_base_test dense_ldlt_kkt_solver_test
+    sparse_ldlt_kkt_solver_test condensed_kkt_solver_test
+    cholmod_cholesky_test iterative_refinement_test pivot_inertia_test
+    constraint_set_test
     constraint_projector_test second_order_cone_set_test l1_penalty_set_test
     line_search_test line_search_interpolation_test block_sparse_pattern_test
     problem_test program_test misuse_test fault_injection_test
     infeasibility_test infeasibility_detector_test stress_test
-    determinism_test preconditioned_gmres_test supernodal_cholesky_test
-    cholmod_cholesky_test iterative_refinement_test)
+    determinism_test preconditioned_gmres_test supernodal_cholesky_test)
 endif()
 
 if(PROXNLP_BUILD_EXAMPLES)

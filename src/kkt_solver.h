@@ -8,9 +8,9 @@
 // then the sequence δ_min·growth^k (started near the previous successful
 // δ), the first value for which the factorisation shows n positive and m
 // negative pivots. The solution is then refined against K(δ), the matrix
-// factored:
-// when δ = 0 was rejected, K(0) is singular or has the wrong inertia and
-// refining towards it would undo the correction (see kkt_solver.cc).
+// factored: when δ = 0 was rejected, K(0) is singular or has the wrong
+// inertia and refining towards it would undo the correction (see
+// kkt_solver_base.h, the driver every solver runs).
 
 #ifndef PROXNLP_SRC_KKT_SOLVER_H_
 #define PROXNLP_SRC_KKT_SOLVER_H_

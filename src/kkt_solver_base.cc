@@ -1,0 +1,178 @@
+#include "kkt_solver_base.h"
+
+#include <string>
+#include <vector>
+
+#include "iterative_refinement.h"
+
+namespace proxnlp::internal {
+
+SparsityPattern::SparsityPattern(const SparseMatrix& matrix)
+    : rows_(static_cast<int>(matrix.rows())),
+      cols_(static_cast<int>(matrix.cols())) {
+  column_starts_.reserve(cols_ + 1);
+  row_indices_.reserve(matrix.nonZeros());
+  for (int j = 0; j < cols_; ++j) {
+    column_starts_.push_back(static_cast<int>(row_indices_.size()));
+    for (SparseMatrix::InnerIterator it(matrix, j); it; ++it) {
+      row_indices_.push_back(static_cast<int>(it.row()));
+    }
+  }
+  column_starts_.push_back(static_cast<int>(row_indices_.size()));
+}
+
+bool SparsityPattern::Matches(const SparseMatrix& matrix) const {
+  if (matrix.rows() != rows_ || matrix.cols() != cols_ ||
+      matrix.nonZeros() != static_cast<Eigen::Index>(row_indices_.size())) {
+    return false;
+  }
+  for (int j = 0; j < cols_; ++j) {
+    int k = column_starts_[j];
+    for (SparseMatrix::InnerIterator it(matrix, j); it; ++it, ++k) {
+      if (k >= column_starts_[j + 1] || it.row() != row_indices_[k]) {
+        return false;
+      }
+    }
+    if (k != column_starts_[j + 1]) return false;
+  }
+  return true;
+}
+
+KktSolverBase::KktSolverBase(const KktSolverOptions& options,
+                             const SparseMatrix& hessian,
+                             const SparseMatrix& jacobian)
+    : options_(options),
+      n_(static_cast<int>(hessian.cols())),
+      m_(static_cast<int>(jacobian.rows())),
+      hessian_pattern_(hessian),
+      jacobian_pattern_(jacobian),
+      mask_(m_) {}
+
+bool KktSolverBase::Solve(const SparseMatrix& hessian,
+                          const SparseMatrix& jacobian,
+                          const std::vector<bool>& active, double mu,
+                          const Vector& r_x, const Vector& r_lambda, Vector* dx,
+                          Vector* dlambda, KktSolveStats* stats,
+                          std::string* error) {
+  return TrySolve(hessian, jacobian, active, mu, r_x, r_lambda, dx, dlambda,
+                  stats, error) == SolveOutcome::kSolved;
+}
+
+KktSolverBase::SolveOutcome KktSolverBase::TrySolve(
+    const SparseMatrix& hessian, const SparseMatrix& jacobian,
+    const std::vector<bool>& active, double mu, const Vector& r_x,
+    const Vector& r_lambda, Vector* dx, Vector* dlambda, KktSolveStats* stats,
+    std::string* error) {
+  KktSolveStats local_stats;
+  if (stats == nullptr) stats = &local_stats;
+  *stats = KktSolveStats();
+  if (!ValidateSolveInput(hessian, jacobian, active, mu, r_x, r_lambda, dx,
+                          dlambda, error)) {
+    return SolveOutcome::kInvalidInput;
+  }
+  const int size = n_ + m_;
+  if (size == 0) {
+    dx->resize(0);
+    dlambda->resize(0);
+    return SolveOutcome::kSolved;
+  }
+
+  has_factorization_ = false;
+  for (int i = 0; i < m_; ++i) mask_[i] = active[i] ? 1.0 : 0.0;
+  mu_ = mu;
+  AssembleValues(hessian, jacobian, active, mu);
+
+  Vector rhs(size);
+  rhs << r_x, r_lambda;
+
+  double delta = 0.0;
+  const SolveOutcome regularization = FindRegularization(stats, &delta, error);
+  if (regularization != SolveOutcome::kSolved) return regularization;
+  stats->regularization = delta;
+
+  Vector solution = -rhs;
+  if (!SolveInPlace(jacobian, &solution) || !solution.allFinite()) {
+    *error = "KktSolver: the factorisation with regularization " +
+             std::to_string(delta) + " produced a non-finite solution.";
+    return SolveOutcome::kInaccurate;
+  }
+  const RefinementResult refinement = RefineSolution(
+      [&](const Vector& v, Vector* out) {
+        MultiplyKkt(hessian, jacobian, mask_, mu_, delta, v, out);
+      },
+      [&](Vector* b) { return SolveInPlace(jacobian, b); }, rhs,
+      options_.refinement_relative_tolerance, options_.max_num_refinement_steps,
+      &solution);
+  stats->num_refinement_steps = refinement.num_steps;
+  stats->residual_norm = refinement.residual_norm;
+  if (!AcceptsRefinedStep(refinement.residual_norm, rhs)) {
+    *error = "KktSolver: the refined step's residual " +
+             std::to_string(refinement.residual_norm) +
+             " is above the acceptance tolerance.";
+    return SolveOutcome::kInaccurate;
+  }
+
+  previous_regularization_ = delta;
+  has_factorization_ = true;
+  *dx = solution.head(n_);
+  *dlambda = solution.tail(m_);
+  return SolveOutcome::kSolved;
+}
+
+bool KktSolverBase::ApplyLastFactorization(const SparseMatrix& jacobian,
+                                           Vector* z) {
+  if (!has_factorization_ || z->size() != n_ + m_) return false;
+  return SolveInPlace(jacobian, z) && z->allFinite();
+}
+
+bool KktSolverBase::ValidateSolveInput(const SparseMatrix& hessian,
+                                       const SparseMatrix& jacobian,
+                                       const std::vector<bool>& active,
+                                       double mu, const Vector& r_x,
+                                       const Vector& r_lambda, const Vector* dx,
+                                       const Vector* dlambda,
+                                       std::string* error) const {
+  if (!hessian_pattern_.Matches(hessian)) {
+    *error =
+        "KktSolver: the Hessian's size or sparsity pattern differs from "
+        "the one the solver was created with.";
+    return false;
+  }
+  if (!jacobian_pattern_.Matches(jacobian)) {
+    *error =
+        "KktSolver: the Jacobian's size or sparsity pattern differs from "
+        "the one the solver was created with.";
+    return false;
+  }
+  return ValidateKktSolveArguments(n_, m_, hessian, jacobian, active, mu, r_x,
+                                   r_lambda, dx, dlambda, error);
+}
+
+KktSolverBase::SolveOutcome KktSolverBase::FindRegularization(
+    KktSolveStats* stats, double* delta, std::string* error) {
+  std::string rejection;
+  for (RegularizationTrials trials(options_, previous_regularization_);
+       !trials.exhausted(); trials.Next()) {
+    const double trial = trials.value();
+    ++stats->num_factorizations;
+    switch (Factorize(trial, &rejection)) {
+      case Inertia::kWanted:
+        *delta = trial;
+        return SolveOutcome::kSolved;
+      case Inertia::kWrong:
+        break;
+      case Inertia::kUndecided:
+        *error = "KktSolver: at regularization " + std::to_string(trial) +
+                 ", " + rejection + ".";
+        return SolveOutcome::kInaccurate;
+    }
+  }
+  *error = "KktSolver: no regularization up to max_regularization = " +
+           std::to_string(options_.max_regularization) +
+           " gives a factorisation with the right inertia; at the largest "
+           "regularization tried, " +
+           rejection + ".";
+  return SolveOutcome::kNoRegularization;
+}
+
+}  // namespace proxnlp::internal

@@ -1,0 +1,81 @@
+#include "pivot_inertia.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace proxnlp::internal {
+namespace {
+
+std::string InertiaString(int num_positive, int num_negative, int num_zero) {
+  return "(" + std::to_string(num_positive) + ", " +
+         std::to_string(num_negative) + ", " + std::to_string(num_zero) + ")";
+}
+
+}  // namespace
+
+PivotInertia::PivotInertia(int n, int m)
+    : n_(n), m_(m), hessian_diagonal_(n), off_diagonal_row_max_(n + m) {}
+
+void PivotInertia::PrepareScales(const SparseMatrix& hessian,
+                                 const SparseMatrix& jacobian,
+                                 const Vector& mask) {
+  hessian_diagonal_.setZero();
+  off_diagonal_row_max_.setZero();
+  for (int j = 0; j < n_; ++j) {
+    for (SparseMatrix::InnerIterator it(hessian, j); it; ++it) {
+      const int i = static_cast<int>(it.row());
+      const double value = std::abs(it.value());
+      if (i == j) {
+        hessian_diagonal_[j] = it.value();
+      } else {
+        off_diagonal_row_max_[i] = std::max(off_diagonal_row_max_[i], value);
+        off_diagonal_row_max_[j] = std::max(off_diagonal_row_max_[j], value);
+      }
+    }
+    for (SparseMatrix::InnerIterator it(jacobian, j); it; ++it) {
+      const int i = n_ + static_cast<int>(it.row());
+      const double value = mask[it.row()] * std::abs(it.value());
+      off_diagonal_row_max_[i] = std::max(off_diagonal_row_max_[i], value);
+      off_diagonal_row_max_[j] = std::max(off_diagonal_row_max_[j], value);
+    }
+  }
+}
+
+// The scale is the row's, not the largest pivot's, because small pivots are
+// legitimate: with small μ a constraint row eliminated first has pivot −μ
+// and makes the pivots of its variables ~‖J_i‖²/μ.
+bool PivotInertia::HasWantedInertia(double delta, double mu,
+                                    const Vector& pivots,
+                                    double pivot_relative_tolerance,
+                                    std::string* rejection) const {
+  int num_positive = 0;
+  int num_negative = 0;
+  int num_zero = 0;
+  for (int i = 0; i < n_ + m_; ++i) {
+    const double diagonal = i < n_ ? hessian_diagonal_[i] + delta : -mu;
+    // K(δ) is singular exactly when H + δI + J_AᵀJ_A/μ is (the −μI block
+    // is always regular), which shows in the primal pivots. A constraint
+    // row's pivot is −μ minus positive terms: measured against its row's
+    // Jacobian entries it would count as zero whenever μ ≪ ‖J_i‖ (small μ,
+    // badly scaled constraints), so it is measured against μ itself.
+    const double scale =
+        i < n_ ? std::max(off_diagonal_row_max_[i], std::abs(diagonal))
+               : std::abs(diagonal);
+    const double d = pivots[i];
+    if (!(std::abs(d) > pivot_relative_tolerance * scale)) {
+      ++num_zero;  // Also catches NaN.
+    } else if (d > 0.0) {
+      ++num_positive;
+    } else {
+      ++num_negative;
+    }
+  }
+  if (num_positive == n_ && num_negative == m_) return true;
+  *rejection = "inertia (+, -, 0) = " +
+               InertiaString(num_positive, num_negative, num_zero) + ", need " +
+               InertiaString(n_, m_, 0);
+  return false;
+}
+
+}  // namespace proxnlp::internal
