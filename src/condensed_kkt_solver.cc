@@ -1,7 +1,6 @@
 #include "condensed_kkt_solver.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -9,29 +8,30 @@
 #include <vector>
 
 #include "cholmod_cholesky.h"
-#include "iterative_refinement.h"
+#include "kkt_solver_base.h"
+#include "sparse_ldlt_kkt_solver.h"
 
 namespace proxnlp::internal {
 namespace {
 
-class CondensedKktSolver final : public KktSolver {
+// K(δ) through S(δ): the driver's hooks for the condensed system, factored
+// by CHOLMOD.
+class CondensedSystemSolver final : public KktSolverBase {
  public:
-  CondensedKktSolver(const KktSolverOptions& options,
-                     const SparseMatrix& hessian, const SparseMatrix& jacobian)
-      : options_(options),
-        n_(static_cast<int>(hessian.cols())),
-        m_(static_cast<int>(jacobian.rows())),
-        hessian_nonzeros_(hessian.nonZeros()),
-        jacobian_nonzeros_(jacobian.nonZeros()),
-        mask_(m_) {}
+  CondensedSystemSolver(const KktSolverOptions& options,
+                        const SparseMatrix& hessian,
+                        const SparseMatrix& jacobian)
+      : KktSolverBase(options, hessian, jacobian) {}
 
+  // S's pattern and CHOLMOD's symbolic analysis; false (with `error`) when
+  // that fails.
   bool Initialize(const SparseMatrix& hessian, const SparseMatrix& jacobian,
                   std::string* error) {
     std::vector<int> column_starts;
     std::vector<int> rows;
     BuildPattern(hessian, jacobian, &column_starts, &rows);
     std::vector<int> entry_positions;
-    if (!cholmod_.Analyze(n_, column_starts, rows, &entry_positions)) {
+    if (!cholmod_.Analyze(n(), column_starts, rows, &entry_positions)) {
       *error =
           "KktSolver: CHOLMOD's symbolic analysis of the condensed "
           "system failed.";
@@ -44,49 +44,7 @@ class CondensedKktSolver final : public KktSolver {
     return true;
   }
 
-  bool Solve(const SparseMatrix& hessian, const SparseMatrix& jacobian,
-             const std::vector<bool>& active, double mu, const Vector& r_x,
-             const Vector& r_lambda, Vector* dx, Vector* dlambda,
-             KktSolveStats* stats, std::string* error) override {
-    KktSolveStats local_stats;
-    if (stats == nullptr) stats = &local_stats;
-    *stats = KktSolveStats();
-    if (!ValidateSolveInput(hessian, jacobian, active, mu, r_x, r_lambda, dx,
-                            dlambda, error)) {
-      return false;
-    }
-    // Without primal unknowns there is nothing to condense.
-    const bool condensed_may_work =
-        n_ > 0 && !(m_ > 0 && full_kkt_threshold_mu_ > 0.0 &&
-                    mu <= full_kkt_threshold_mu_);
-    if (condensed_may_work) {
-      const Outcome outcome = SolveCondensed(hessian, jacobian, active, mu, r_x,
-                                             r_lambda, dx, dlambda, stats);
-      if (outcome == Outcome::kSolved) return true;
-      // S(δ) ≻ 0 exactly when K(δ) has the right inertia, so no δ would
-      // work for the full system either.
-      if (outcome == Outcome::kNoInertia) {
-        *error = NoInertiaMessage();
-        return false;
-      }
-      // Not accurate enough: at this μ and below, go to the full system
-      // directly. (Without constraints S = H + δI is the full system, so a
-      // failure there is final.)
-      if (m_ == 0) {
-        *error =
-            "KktSolver: the Cholesky solve of H + δI did not reach the "
-            "refinement tolerance.";
-        return false;
-      }
-      full_kkt_threshold_mu_ = std::max(full_kkt_threshold_mu_, mu);
-    }
-    return SolveFull(hessian, jacobian, active, mu, r_x, r_lambda, dx, dlambda,
-                     stats, error);
-  }
-
  private:
-  enum class Outcome { kSolved, kNoInertia, kInaccurate };
-
   // Whether every column of the (sorted, lower-triangular) H starts with
   // its diagonal entry.
   static bool HasLeadingDiagonal(const SparseMatrix& hessian) {
@@ -103,10 +61,10 @@ class CondensedKktSolver final : public KktSolver {
   // entries of each row of J to positions in S's value array.
   void BuildPattern(const SparseMatrix& hessian, const SparseMatrix& jacobian,
                     std::vector<int>* column_starts, std::vector<int>* rows) {
-    if (m_ == 0 && hessian.isCompressed() && HasLeadingDiagonal(hessian)) {
+    if (m() == 0 && hessian.isCompressed() && HasLeadingDiagonal(hessian)) {
       // S = H + δI has H's own pattern: nothing to merge or sort.
       column_starts->assign(hessian.outerIndexPtr(),
-                            hessian.outerIndexPtr() + n_ + 1);
+                            hessian.outerIndexPtr() + n() + 1);
       rows->assign(hessian.innerIndexPtr(),
                    hessian.innerIndexPtr() + hessian.nonZeros());
       hessian_to_matrix_.resize(hessian.nonZeros());
@@ -121,18 +79,18 @@ class CondensedKktSolver final : public KktSolver {
       return;
     }
     // J's entries grouped by row, each as (column, index in J's values).
-    std::vector<int> row_starts(m_ + 1, 0);
-    for (int j = 0; j < n_; ++j) {
+    std::vector<int> row_starts(m() + 1, 0);
+    for (int j = 0; j < n(); ++j) {
       for (SparseMatrix::InnerIterator it(jacobian, j); it; ++it) {
         ++row_starts[it.row() + 1];
       }
     }
-    for (int i = 0; i < m_; ++i) row_starts[i + 1] += row_starts[i];
+    for (int i = 0; i < m(); ++i) row_starts[i + 1] += row_starts[i];
     std::vector<std::pair<int, int>> row_entries(jacobian.nonZeros());
     {
       std::vector<int> next(row_starts.begin(), row_starts.end() - 1);
       int k = 0;
-      for (int j = 0; j < n_; ++j) {
+      for (int j = 0; j < n(); ++j) {
         for (SparseMatrix::InnerIterator it(jacobian, j); it; ++it, ++k) {
           row_entries[next[it.row()]++] = {j, k};
         }
@@ -145,17 +103,17 @@ class CondensedKktSolver final : public KktSolver {
              static_cast<std::uint32_t>(row);
     };
     std::vector<std::int64_t> keys;
-    keys.reserve(hessian.nonZeros() + n_);
-    for (int j = 0; j < n_; ++j) {
+    keys.reserve(hessian.nonZeros() + n());
+    for (int j = 0; j < n(); ++j) {
       keys.push_back(key(j, j));
       for (SparseMatrix::InnerIterator it(hessian, j); it; ++it) {
         keys.push_back(key(j, static_cast<int>(it.row())));
       }
     }
-    pair_starts_.assign(m_ + 1, 0);
+    pair_starts_.assign(m() + 1, 0);
     pair_first_.clear();
     pair_second_.clear();
-    for (int i = 0; i < m_; ++i) {
+    for (int i = 0; i < m(); ++i) {
       for (int a = row_starts[i]; a < row_starts[i + 1]; ++a) {
         for (int b = row_starts[i]; b <= a; ++b) {
           // Entries of a row come in increasing column order.
@@ -171,13 +129,13 @@ class CondensedKktSolver final : public KktSolver {
     std::sort(keys.begin(), keys.end());
     keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
 
-    column_starts->assign(n_ + 1, 0);
+    column_starts->assign(n() + 1, 0);
     rows->resize(keys.size());
     for (size_t p = 0; p < keys.size(); ++p) {
       ++(*column_starts)[(keys[p] >> 32) + 1];
       (*rows)[p] = static_cast<int>(keys[p] & 0xffffffff);
     }
-    for (int j = 0; j < n_; ++j) {
+    for (int j = 0; j < n(); ++j) {
       (*column_starts)[j + 1] += (*column_starts)[j];
     }
     auto position = [&](std::int64_t k) {
@@ -185,7 +143,7 @@ class CondensedKktSolver final : public KktSolver {
                               keys.begin());
     };
     hessian_to_matrix_.clear();
-    for (int j = 0; j < n_; ++j) {
+    for (int j = 0; j < n(); ++j) {
       for (SparseMatrix::InnerIterator it(hessian, j); it; ++it) {
         hessian_to_matrix_.push_back(
             position(key(j, static_cast<int>(it.row()))));
@@ -198,29 +156,10 @@ class CondensedKktSolver final : public KktSolver {
     num_matrix_values_ = static_cast<int>(keys.size());
   }
 
-  bool ValidateSolveInput(const SparseMatrix& hessian,
-                          const SparseMatrix& jacobian,
-                          const std::vector<bool>& active, double mu,
-                          const Vector& r_x, const Vector& r_lambda,
-                          const Vector* dx, const Vector* dlambda,
-                          std::string* error) const {
-    // The value maps assume the pattern given at construction; the number
-    // of entries is the cheap part of that check.
-    if (hessian.cols() != n_ || jacobian.rows() != m_ ||
-        jacobian.cols() != n_ || hessian.nonZeros() != hessian_nonzeros_ ||
-        jacobian.nonZeros() != jacobian_nonzeros_) {
-      *error =
-          "KktSolver: the Hessian's or Jacobian's size or sparsity pattern "
-          "differs from the one the solver was created with.";
-      return false;
-    }
-    return ValidateKktSolveArguments(n_, m_, hessian, jacobian, active, mu, r_x,
-                                     r_lambda, dx, dlambda, error);
-  }
-
   // S(0) = H + J_Aᵀ J_A / μ into CHOLMOD's value array.
-  void AssembleCondensed(const SparseMatrix& hessian,
-                         const SparseMatrix& jacobian) {
+  void AssembleValues(const SparseMatrix& hessian, const SparseMatrix& jacobian,
+                      const std::vector<bool>& /*active*/,
+                      double /*mu*/) override {
     double* values = cholmod_.values();
     std::fill_n(values, num_matrix_values_, 0.0);
     const double* h = hessian.valuePtr();
@@ -228,100 +167,166 @@ class CondensedKktSolver final : public KktSolver {
       values[hessian_to_matrix_[k]] += h[k];
     }
     const double* jv = jacobian.valuePtr();
-    for (int i = 0; i < m_; ++i) {
-      if (mask_[i] == 0.0) continue;
-      const double weight = 1.0 / mu_;
+    for (int i = 0; i < m(); ++i) {
+      if (mask()[i] == 0.0) continue;
+      const double weight = 1.0 / mu();
       for (int p = pair_starts_[i]; p < pair_starts_[i + 1]; ++p) {
         values[pair_to_matrix_[p]] +=
             weight * jv[pair_first_[p]] * jv[pair_second_[p]];
       }
     }
+    any_active_ = m() > 0 && mask().maxCoeff() > 0.0;
   }
 
-  // The same δ sequence as the LDLᵀ solvers (kkt_solver.h), with
-  // "Cholesky succeeded" as the inertia test. A nearly singular S with
-  // active constraints is ambiguous: H may lack curvature (δ is needed), or
-  // the J_AᵀJ_A/μ term may merely have swamped curvature that H has (the
-  // full system needs no δ, and a δ would distort the step). Only the full
-  // LDLᵀ can tell, so that case returns kInaccurate.
-  Outcome FindRegularization(KktSolveStats* stats, double* delta) {
-    const bool any_active = mask_.size() > 0 && mask_.maxCoeff() > 0.0;
-    for (RegularizationTrials trials(options_, previous_regularization_);
-         !trials.exhausted(); trials.Next()) {
-      const double trial = trials.value();
-      ++stats->num_factorizations;
-      const CholmodCholesky::Factorization factorization =
-          cholmod_.Factorize(trial, options_.pivot_relative_tolerance);
-      if (factorization == CholmodCholesky::Factorization::kPositiveDefinite) {
-        *delta = trial;
-        return Outcome::kSolved;
-      }
-      if (factorization == CholmodCholesky::Factorization::kNearlySingular &&
-          any_active) {
-        return Outcome::kInaccurate;
-      }
+  // By Haynsworth's theorem "the Cholesky factorisation of S(δ) succeeded"
+  // is the inertia test. A nearly singular S with active constraints is
+  // ambiguous: H may lack curvature (δ is needed), or the J_AᵀJ_A/μ term
+  // may merely have swamped curvature that H has (the full system needs no
+  // δ, and a δ would distort the step). Only the full LDLᵀ can tell.
+  Inertia Factorize(double delta, std::string* rejection) override {
+    switch (cholmod_.Factorize(delta, options().pivot_relative_tolerance)) {
+      case CholmodCholesky::Factorization::kPositiveDefinite:
+        return Inertia::kWanted;
+      case CholmodCholesky::Factorization::kNearlySingular:
+        *rejection =
+            "the condensed matrix H + δI + J_Aᵀ J_A / μ is nearly singular";
+        return any_active_ ? Inertia::kUndecided : Inertia::kWrong;
+      case CholmodCholesky::Factorization::kNotPositiveDefinite:
+        break;
     }
-    return Outcome::kNoInertia;
+    *rejection =
+        "the condensed matrix H + δI + J_Aᵀ J_A / μ is not positive definite";
+    return Inertia::kWrong;
   }
 
   // z ← K(δ)⁻¹ z through the condensed system.
-  bool ApplyInverse(const SparseMatrix& jacobian, Vector* z) {
-    Vector z_x = z->head(n_);
-    const Vector b_lambda = z->tail(m_);
-    if (m_ > 0) {
+  bool SolveInPlace(const SparseMatrix& jacobian, Vector* z) override {
+    Vector z_x = z->head(n());
+    const Vector b_lambda = z->tail(m());
+    if (m() > 0) {
       z_x.noalias() +=
-          jacobian.transpose() * (mask_.cwiseProduct(b_lambda) / mu_);
+          jacobian.transpose() * (mask().cwiseProduct(b_lambda) / mu());
     }
     if (!cholmod_.SolveInPlace(&z_x)) return false;
-    z->head(n_) = z_x;
-    if (m_ > 0) {
-      z->tail(m_) = (mask_.cwiseProduct(jacobian * z_x) - b_lambda) / mu_;
+    z->head(n()) = z_x;
+    if (m() > 0) {
+      z->tail(m()) = (mask().cwiseProduct(jacobian * z_x) - b_lambda) / mu();
     }
     return z->allFinite();
   }
 
-  Outcome SolveCondensed(const SparseMatrix& hessian,
-                         const SparseMatrix& jacobian,
-                         const std::vector<bool>& active, double mu,
-                         const Vector& r_x, const Vector& r_lambda, Vector* dx,
-                         Vector* dlambda, KktSolveStats* stats) {
-    last_solve_ = LastSolve::kNone;
-    for (int i = 0; i < m_; ++i) mask_[i] = active[i] ? 1.0 : 0.0;
-    mu_ = mu;
-    AssembleCondensed(hessian, jacobian);
-    double delta = 0.0;
-    const Outcome regularization = FindRegularization(stats, &delta);
-    if (regularization != Outcome::kSolved) return regularization;
-
-    Vector rhs(n_ + m_);
-    rhs << r_x, r_lambda;
-    Vector solution = -rhs;
-    if (!ApplyInverse(jacobian, &solution)) return Outcome::kInaccurate;
-
-    // Refinement against K(δ).
-    const RefinementResult refinement = RefineSolution(
-        [&](const Vector& v, Vector* out) {
-          MultiplyKkt(hessian, jacobian, mask_, mu_, delta, v, out);
-        },
-        [&](Vector* b) { return ApplyInverse(jacobian, b); }, rhs,
-        options_.refinement_relative_tolerance,
-        options_.max_num_refinement_steps, &solution);
-    if (!(refinement.residual_norm <=
-          options_.condensed_acceptance_relative_tolerance *
-              (1.0 + rhs.lpNorm<Eigen::Infinity>()))) {
-      return Outcome::kInaccurate;
-    }
-    previous_regularization_ = delta;
-    last_solve_ = LastSolve::kCondensed;
-    stats->regularization = delta;
-    stats->num_refinement_steps = refinement.num_steps;
-    stats->residual_norm = refinement.residual_norm;
-    stats->used_condensed_system = true;
-    *dx = solution.head(n_);
-    *dlambda = solution.tail(m_);
-    return Outcome::kSolved;
+  // S(δ) grows ill-conditioned as μ shrinks, and refinement against K(δ)
+  // may not recover the accuracy lost.
+  bool AcceptsRefinedStep(double residual_norm,
+                          const Vector& rhs) const override {
+    return residual_norm <= options().condensed_acceptance_relative_tolerance *
+                                (1.0 + rhs.lpNorm<Eigen::Infinity>());
   }
 
+  CholmodCholesky cholmod_;
+  int num_matrix_values_ = 0;
+  std::vector<int> hessian_to_matrix_;
+  // For row i of J, the pairs pair_starts_[i] .. pair_starts_[i+1]−1 of its
+  // entries (indices into J's values) and where their product goes in S.
+  std::vector<int> pair_starts_;
+  std::vector<int> pair_first_;
+  std::vector<int> pair_second_;
+  std::vector<int> pair_to_matrix_;
+  // This solve has an active row.
+  bool any_active_ = false;
+};
+
+// SPARSE_CHOLESKY: the condensed system while it is accurate enough, the
+// full-KKT sparse LDLᵀ at and below a μ where it was not.
+class CondensedKktSolver final : public KktSolver {
+ public:
+  CondensedKktSolver(const KktSolverOptions& options,
+                     const SparseMatrix& hessian, const SparseMatrix& jacobian)
+      : options_(options),
+        n_(static_cast<int>(hessian.cols())),
+        m_(static_cast<int>(jacobian.rows())),
+        condensed_(options, hessian, jacobian) {}
+
+  bool Initialize(const SparseMatrix& hessian, const SparseMatrix& jacobian,
+                  std::string* error) {
+    return condensed_.Initialize(hessian, jacobian, error);
+  }
+
+  bool Solve(const SparseMatrix& hessian, const SparseMatrix& jacobian,
+             const std::vector<bool>& active, double mu, const Vector& r_x,
+             const Vector& r_lambda, Vector* dx, Vector* dlambda,
+             KktSolveStats* stats, std::string* error) override {
+    KktSolveStats local_stats;
+    if (stats == nullptr) stats = &local_stats;
+    *stats = KktSolveStats();
+    // Without primal unknowns there is nothing to condense.
+    const bool condensed_may_work =
+        n_ > 0 && !(m_ > 0 && full_kkt_threshold_mu_ > 0.0 &&
+                    mu <= full_kkt_threshold_mu_);
+    if (!condensed_may_work) {
+      // Checked here too because the full solver, when it is created
+      // below, takes its pattern from these matrices.
+      if (!condensed_.ValidateSolveInput(hessian, jacobian, active, mu, r_x,
+                                         r_lambda, dx, dlambda, error)) {
+        return false;
+      }
+      return SolveFull(hessian, jacobian, active, mu, r_x, r_lambda, dx,
+                       dlambda, stats, error);
+    }
+    std::string condensed_error;
+    const KktSolverBase::SolveOutcome outcome =
+        condensed_.TrySolve(hessian, jacobian, active, mu, r_x, r_lambda, dx,
+                            dlambda, stats, &condensed_error);
+    if (outcome == KktSolverBase::SolveOutcome::kSolved) {
+      stats->used_condensed_system = true;
+      last_solve_ = LastSolve::kCondensed;
+      return true;
+    }
+    if (outcome == KktSolverBase::SolveOutcome::kInvalidInput) {
+      *error = condensed_error;
+      return false;
+    }
+    last_solve_ = LastSolve::kNone;
+    // S(δ) ≻ 0 exactly when K(δ) has the wanted inertia, so no δ would work
+    // for the full system either.
+    if (outcome == KktSolverBase::SolveOutcome::kNoRegularization) {
+      *error = condensed_error;
+      return false;
+    }
+    // Not accurate enough: at this μ and below, go to the full system
+    // directly. (Without constraints S = H + δI is the full system, so a
+    // failure there is final.)
+    if (m_ == 0) {
+      *error =
+          "KktSolver: the Cholesky solve of H + δI did not reach the "
+          "refinement tolerance.";
+      return false;
+    }
+    full_kkt_threshold_mu_ = std::max(full_kkt_threshold_mu_, mu);
+    return SolveFull(hessian, jacobian, active, mu, r_x, r_lambda, dx, dlambda,
+                     stats, error);
+  }
+
+  bool ApplyLastFactorization(const SparseMatrix& jacobian,
+                              Vector* z) override {
+    switch (last_solve_) {
+      case LastSolve::kCondensed:
+        return condensed_.ApplyLastFactorization(jacobian, z);
+      case LastSolve::kFull:
+        return full_->ApplyLastFactorization(jacobian, z);
+      case LastSolve::kNone:
+        break;
+    }
+    return false;
+  }
+
+  double last_factorization_regularization() const override {
+    return last_solve_ == LastSolve::kFull
+               ? full_->last_factorization_regularization()
+               : condensed_.last_factorization_regularization();
+  }
+
+ private:
   bool SolveFull(const SparseMatrix& hessian, const SparseMatrix& jacobian,
                  const std::vector<bool>& active, double mu, const Vector& r_x,
                  const Vector& r_lambda, Vector* dx, Vector* dlambda,
@@ -329,7 +334,7 @@ class CondensedKktSolver final : public KktSolver {
     if (full_ == nullptr) {
       KktSolverOptions full_options = options_;
       full_options.type = LinearSolverType::SPARSE_LDLT;
-      full_ = KktSolver::Create(full_options, hessian, jacobian, error);
+      full_ = CreateSparseLdltKktSolver(full_options, hessian, jacobian, error);
       if (full_ == nullptr) return false;
     }
     last_solve_ = LastSolve::kNone;
@@ -342,59 +347,15 @@ class CondensedKktSolver final : public KktSolver {
     return solved;
   }
 
- public:
-  bool ApplyLastFactorization(const SparseMatrix& jacobian,
-                              Vector* z) override {
-    switch (last_solve_) {
-      case LastSolve::kCondensed:
-        return z->size() == n_ + m_ && ApplyInverse(jacobian, z);
-      case LastSolve::kFull:
-        return full_->ApplyLastFactorization(jacobian, z);
-      case LastSolve::kNone:
-        break;
-    }
-    return false;
-  }
-
-  double last_factorization_regularization() const override {
-    return last_solve_ == LastSolve::kFull
-               ? full_->last_factorization_regularization()
-               : previous_regularization_;
-  }
-
- private:
-  std::string NoInertiaMessage() const {
-    return "KktSolver: no regularization up to max_regularization = " +
-           std::to_string(options_.max_regularization) +
-           " makes the condensed matrix H + δI + J_Aᵀ J_A / μ positive "
-           "definite, i.e. gives the KKT matrix the right inertia.";
-  }
-
   const KktSolverOptions options_;
   const int n_;
   const int m_;
-  const Eigen::Index hessian_nonzeros_;
-  const Eigen::Index jacobian_nonzeros_;
-
-  CholmodCholesky cholmod_;
-  int num_matrix_values_ = 0;
-  std::vector<int> hessian_to_matrix_;
-  // For row i of J, the pairs pair_starts_[i] .. pair_starts_[i+1]−1 of its
-  // entries (indices into J's values) and where their product goes in S.
-  std::vector<int> pair_starts_;
-  std::vector<int> pair_first_;
-  std::vector<int> pair_second_;
-  std::vector<int> pair_to_matrix_;
-
-  // State carried between Solve calls: the δ of the last condensed solve
-  // (previous_regularization_), the fallback solver once created, and the
-  // largest μ at which the condensed solve was too inaccurate (0 while it
-  // never was).
+  CondensedSystemSolver condensed_;
+  // State carried between Solve calls: the fallback solver once created,
+  // and the largest μ at which the condensed solve was too inaccurate (0
+  // while it never was).
   std::unique_ptr<KktSolver> full_;
   double full_kkt_threshold_mu_ = 0.0;
-
-  Vector mask_;
-  double mu_ = 0.0;
   // Which factorisation the last successful Solve left behind.
   enum class LastSolve { kNone, kCondensed, kFull };
   LastSolve last_solve_ = LastSolve::kNone;

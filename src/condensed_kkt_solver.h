@@ -16,7 +16,9 @@
 // residual below `acceptance_relative_tolerance` the step is solved by a
 // full-KKT LDLᵀ instead, and so is every later step with μ no larger than
 // the one that failed. That switch is automatic and counted in
-// KktSolveStats::used_condensed_system.
+// KktSolveStats::used_condensed_system. Both systems are solved by the
+// driver of kkt_solver_base.h: the same checks, inertia correction and
+// refinement as every solver.
 
 #ifndef PROXNLP_SRC_CONDENSED_KKT_SOLVER_H_
 #define PROXNLP_SRC_CONDENSED_KKT_SOLVER_H_

@@ -94,6 +94,17 @@ Vector SolveOrDie(KktSolver* solver, const System& s, KktSolveStats* stats) {
   return stacked;
 }
 
+// Solves, expecting failure; returns the error.
+std::string FailedSolveError(KktSolver* solver, const System& s) {
+  Vector dx;
+  Vector dlambda;
+  std::string error;
+  EXPECT_FALSE(solver->Solve(s.HessianLower(), s.Jacobian(), s.active, s.mu,
+                             s.r_x, s.r_lambda, &dx, &dlambda, nullptr,
+                             &error));
+  return error;
+}
+
 TEST(CondensedKktSolver, MatchesTheFullSystemSolution) {
   const System s = RandomSystem(20, 12, 1e-2, 3);
   auto solver = MakeCondensed(s);
@@ -137,8 +148,7 @@ TEST(CondensedKktSolver, IndefiniteHessianIsRegularizedUntilCholeskySucceeds) {
   for (int i = 0; i < 4; ++i) {
     if (!s.active[i]) j_active.row(i).setZero();
   }
-  const MatrixXd condensed =
-      s.h + j_active.transpose() * j_active / s.mu;
+  const MatrixXd condensed = s.h + j_active.transpose() * j_active / s.mu;
   const double min_eigenvalue =
       Eigen::SelfAdjointEigenSolver<MatrixXd>(condensed).eigenvalues()[0];
   EXPECT_GT(min_eigenvalue + stats.regularization, 0.0);
@@ -153,8 +163,7 @@ TEST(CondensedKktSolver, TinyMuFallsBackToTheFullSystem) {
   System s = RandomSystem(20, 12, 1e-11, 6);
   std::mt19937 rng(60);
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);
-  const MatrixXd a =
-      MatrixXd::NullaryExpr(20, 6, [&] { return uniform(rng); });
+  const MatrixXd a = MatrixXd::NullaryExpr(20, 6, [&] { return uniform(rng); });
   s.h = a * a.transpose() + 1e-9 * MatrixXd::Identity(20, 20);
   auto solver = MakeCondensed(s);
   ASSERT_NE(solver, nullptr);
@@ -188,12 +197,25 @@ TEST(CondensedKktSolver, RejectsAMismatchedPattern) {
   auto solver = MakeCondensed(s);
   ASSERT_NE(solver, nullptr);
   System other = RandomSystem(8, 4, 1e-2, 7);
-  Vector dx;
-  Vector dlambda;
-  std::string error;
-  EXPECT_FALSE(solver->Solve(other.HessianLower(), other.Jacobian(),
-                             other.active, other.mu, other.r_x,
-                             other.r_lambda, &dx, &dlambda, nullptr, &error));
+  const std::string error = FailedSolveError(solver.get(), other);
+  EXPECT_NE(error.find("pattern"), std::string::npos) << error;
+}
+
+// The same number of entries in other places is another pattern too: the
+// condensed matrix's value maps would put the products in the wrong places.
+TEST(CondensedKktSolver, RejectsAPatternWithTheSameNumberOfEntries) {
+  const System s = RandomSystem(8, 3, 1e-2, 8);
+  auto solver = MakeCondensed(s);
+  ASSERT_NE(solver, nullptr);
+  System moved = s;
+  // Row 0's first entry, one column to the right (into an empty place).
+  int column = 0;
+  while (moved.j(0, column) == 0.0) ++column;
+  ASSERT_EQ(moved.j(0, column + 1), 0.0);
+  moved.j(0, column + 1) = moved.j(0, column);
+  moved.j(0, column) = 0.0;
+  ASSERT_EQ(moved.Jacobian().nonZeros(), s.Jacobian().nonZeros());
+  const std::string error = FailedSolveError(solver.get(), moved);
   EXPECT_NE(error.find("pattern"), std::string::npos) << error;
 }
 
