@@ -22,6 +22,7 @@
 #include "ceres/rotation.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
+#include "test_problems.h"
 
 namespace proxnlp {
 namespace {
@@ -270,42 +271,7 @@ struct AngleAxisRotationFunctor {
   }
 };
 
-// The relative-pose error of Ceres's pose_graph_3d example: positions and
-// Eigen quaternions (x, y, z, w) of two poses, 6 residuals weighted by the
-// square root of an information matrix.
-struct RelativePoseError {
-  EIGEN_MAKE_ALIGNED_OPERATOR_NEW
-
-  RelativePoseError(const Eigen::Vector3d& p_ab, const Eigen::Quaterniond& q_ab,
-                    const Eigen::Matrix<double, 6, 6>& sqrt_info)
-      : p_ab_measured(p_ab), q_ab_measured(q_ab), sqrt_information(sqrt_info) {}
-
-  template <typename T>
-  bool operator()(const T* const p_a_ptr, const T* const q_a_ptr,
-                  const T* const p_b_ptr, const T* const q_b_ptr,
-                  T* residuals_ptr) const {
-    Eigen::Map<const Eigen::Matrix<T, 3, 1>> p_a(p_a_ptr);
-    Eigen::Map<const Eigen::Quaternion<T>> q_a(q_a_ptr);
-    Eigen::Map<const Eigen::Matrix<T, 3, 1>> p_b(p_b_ptr);
-    Eigen::Map<const Eigen::Quaternion<T>> q_b(q_b_ptr);
-
-    const Eigen::Quaternion<T> q_a_inverse = q_a.conjugate();
-    const Eigen::Quaternion<T> q_ab = q_a_inverse * q_b;
-    const Eigen::Matrix<T, 3, 1> p_ab = q_a_inverse * (p_b - p_a);
-    const Eigen::Quaternion<T> delta_q =
-        q_ab_measured.template cast<T>() * q_ab.conjugate();
-
-    Eigen::Map<Eigen::Matrix<T, 6, 1>> residuals(residuals_ptr);
-    residuals.template head<3>() = p_ab - p_ab_measured.template cast<T>();
-    residuals.template tail<3>() = T(2.0) * delta_q.vec();
-    residuals.applyOnTheLeft(sqrt_information.template cast<T>());
-    return true;
-  }
-
-  Eigen::Vector3d p_ab_measured;
-  Eigen::Quaterniond q_ab_measured;
-  Eigen::Matrix<double, 6, 6> sqrt_information;
-};
+using testing::RelativePoseError;
 
 RelativePoseError* NewRelativePoseError() {
   Eigen::Matrix<double, 6, 6> sqrt_information;

@@ -15,11 +15,17 @@
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "proxnlp/proxnlp.h"
+#include "test_problems.h"
 
 namespace proxnlp {
 namespace {
 
 using ::testing::HasSubstr;
+using testing::Hs71;
+using testing::Hs71Functions;
+using testing::kHs71OptimalCost;
+using testing::kHs71Solution;
+using testing::kHs71Start;
 
 // Records every IterationSummary.
 class Recorder : public IterationCallback {
@@ -263,64 +269,31 @@ class FailsEveryKth final : public ceres::CostFunction,
   mutable std::atomic<int> num_failures_{0};
 };
 
-// HS71: min x1 x4 (x1 + x2 + x3) + x3 s.t. x1 x2 x3 x4 ≥ 25,
-// Σ xi² = 40, 1 ≤ xi ≤ 5.
-constexpr double kHs71OptimalCost = 17.0140172891519;
-constexpr double kHs71Solution[4] = {1.0, 4.7429996, 3.8211499, 1.3794082};
-
-struct Hs71Objective {
-  template <typename T>
-  bool operator()(const T* x, T* f) const {
-    f[0] = x[0] * x[3] * (x[0] + x[1] + x[2]) + x[2];
-    return true;
-  }
-};
-
-struct Hs71Inequality {
-  template <typename T>
-  bool operator()(const T* x, T* c) const {
-    c[0] = T(25.0) - x[0] * x[1] * x[2] * x[3];
-    return true;
-  }
-};
-
-struct Hs71Equality {
-  template <typename T>
-  bool operator()(const T* x, T* c) const {
-    c[0] = x[0] * x[0] + x[1] * x[1] + x[2] * x[2] + x[3] * x[3] - T(40.0);
-    return true;
-  }
-};
-
 // HS71 whose objective, inequality and equality functions fail every k-th,
 // (k+1)-th and (k+2)-th call of Evaluate.
 struct FlakyHs71 {
-  explicit FlakyHs71(int k) {
-    objective = new FailsEveryKth(
-        new AutoDiffFunction<Hs71Objective, 1, 4>(new Hs71Objective), k);
-    inequality = new FailsEveryKth(
-        new AutoDiffFunction<Hs71Inequality, 1, 4>(new Hs71Inequality), k + 1);
-    equality = new FailsEveryKth(
-        new AutoDiffFunction<Hs71Equality, 1, 4>(new Hs71Equality), k + 2);
-    problem.AddObjectiveTerm(objective, x);
-    problem.AddInequalityConstraintBlock(inequality, x);
-    problem.AddEqualityConstraintBlock(equality, x);
-    for (int i = 0; i < 4; ++i) {
-      problem.objective()->SetParameterLowerBound(x, i, 1.0);
-      problem.objective()->SetParameterUpperBound(x, i, 5.0);
-    }
-  }
+  explicit FlakyHs71(int k) : hs71(kHs71Start, false, Wrap(k)) {}
 
   int num_failures() const {
     return objective->num_failures() + inequality->num_failures() +
            equality->num_failures();
   }
 
-  double x[4] = {1.0, 5.0, 5.0, 1.0};
-  Problem problem;
   FailsEveryKth* objective;
   FailsEveryKth* inequality;
   FailsEveryKth* equality;
+  Hs71 hs71;
+
+ private:
+  Hs71Functions Wrap(int k) {
+    Hs71Functions functions;
+    functions.objective = objective = new FailsEveryKth(functions.objective, k);
+    functions.inequality = inequality =
+        new FailsEveryKth(functions.inequality, k + 1);
+    functions.equality = equality =
+        new FailsEveryKth(functions.equality, k + 2);
+    return functions;
+  }
 };
 
 class EveryKthEvaluationFails : public ::testing::TestWithParam<int> {};
@@ -330,18 +303,18 @@ class EveryKthEvaluationFails : public ::testing::TestWithParam<int> {};
 // for k = 5, 7, 11, against 14 without failures).
 TEST_P(EveryKthEvaluationFails, Hs71StillConvergesToTheSolution) {
   const int k = GetParam();
-  FlakyHs71 hs71(k);
+  FlakyHs71 flaky(k);
   Recorder recorder;
   Solver::Summary summary;
-  Solve(TightOptions(&recorder), &hs71.problem, &summary);
+  Solve(TightOptions(&recorder), &flaky.hs71.problem, &summary);
   ASSERT_EQ(summary.termination_type, TerminationType::CONVERGENCE)
       << "k = " << k << "\n"
       << summary.FullReport();
   EXPECT_NEAR(summary.final_cost, kHs71OptimalCost, 1e-8);
   for (int i = 0; i < 4; ++i) {
-    EXPECT_NEAR(hs71.x[i], kHs71Solution[i], 1e-6) << i;
+    EXPECT_NEAR(flaky.hs71.x[i], kHs71Solution[i], 1e-6) << i;
   }
-  EXPECT_GT(hs71.num_failures(), 0);
+  EXPECT_GT(flaky.num_failures(), 0);
   ExpectEveryRowFinite(recorder);
 }
 
@@ -354,24 +327,24 @@ INSTANTIATE_TEST_SUITE_P(Periods, EveryKthEvaluationFails,
 // a wrong CONVERGENCE.
 TEST(FaultInjection, MostEvaluationsFailingEndsCleanly) {
   for (int k : {2, 3}) {
-    FlakyHs71 hs71(k);
+    FlakyHs71 flaky(k);
     Recorder recorder;
     Solver::Summary summary;
-    Solve(TightOptions(&recorder), &hs71.problem, &summary);
+    Solve(TightOptions(&recorder), &flaky.hs71.problem, &summary);
     EXPECT_TRUE(summary.termination_type == TerminationType::CONVERGENCE ||
                 summary.termination_type == TerminationType::NO_CONVERGENCE)
         << summary.FullReport();
     EXPECT_FALSE(summary.message.empty());
     EXPECT_TRUE(summary.IsSolutionUsable());
     for (int i = 0; i < 4; ++i) {
-      EXPECT_TRUE(std::isfinite(hs71.x[i]));
-      EXPECT_GE(hs71.x[i], 1.0 - 1e-2);  // bounds hold roughly all along
-      EXPECT_LE(hs71.x[i], 5.0 + 1e-2);
+      EXPECT_TRUE(std::isfinite(flaky.hs71.x[i]));
+      EXPECT_GE(flaky.hs71.x[i], 1.0 - 1e-2);  // bounds hold roughly all along
+      EXPECT_LE(flaky.hs71.x[i], 5.0 + 1e-2);
     }
     if (summary.termination_type == TerminationType::CONVERGENCE) {
       EXPECT_NEAR(summary.final_cost, kHs71OptimalCost, 1e-8);
     }
-    EXPECT_GT(hs71.num_failures(), 100);
+    EXPECT_GT(flaky.num_failures(), 100);
     ExpectEveryRowFinite(recorder);
   }
 }

@@ -14,85 +14,17 @@
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "proxnlp/proxnlp.h"
+#include "test_problems.h"
 
 namespace proxnlp {
 namespace {
 
 using ::testing::HasSubstr;
 
-// --- HS71 --------------------------------------------------------------------
-//
-//   min  x1 x4 (x1 + x2 + x3) + x3
-//   s.t. 25 − x1 x2 x3 x4 ≤ 0,   x1² + x2² + x3² + x4² − 40 = 0,
-//        1 ≤ xi ≤ 5.
-
-constexpr double kHs71OptimalCost = 17.0140172891519;
-
-struct Hs71Objective {
-  template <typename T>
-  bool operator()(const T* x, T* f) const {
-    f[0] = x[0] * x[3] * (x[0] + x[1] + x[2]) + x[2];
-    return true;
-  }
-};
-
-struct Hs71Inequality {
-  template <typename T>
-  bool operator()(const T* x, T* c) const {
-    c[0] = T(25.0) - x[0] * x[1] * x[2] * x[3];
-    return true;
-  }
-};
-
-struct Hs71Equality {
-  template <typename T>
-  bool operator()(const T* x, T* c) const {
-    c[0] = x[0] * x[0] + x[1] * x[1] + x[2] * x[2] + x[3] * x[3] - T(40.0);
-    return true;
-  }
-};
-
-// The bounds 1 ≤ x ≤ 5 written as a constraint block (identity in a BoxSet),
-// so that every multiplier of the problem is visible to Get/SetMultipliers.
-struct Identity4 {
-  template <typename T>
-  bool operator()(const T* x, T* c) const {
-    for (int i = 0; i < 4; ++i) c[i] = x[i];
-    return true;
-  }
-};
-
-// HS71 built in place (Problem is not copyable). With `bounds_as_block`, the
-// bounds are a BoxSet constraint block instead of parameter bounds.
-struct Hs71 {
-  explicit Hs71(const double (&x0)[4], bool bounds_as_block = false) {
-    std::copy(x0, x0 + 4, x);
-    problem.AddObjectiveTerm(
-        new AutoDiffFunction<Hs71Objective, 1, 4>(new Hs71Objective), x);
-    inequality = problem.AddInequalityConstraintBlock(
-        new AutoDiffFunction<Hs71Inequality, 1, 4>(new Hs71Inequality), x);
-    equality = problem.AddEqualityConstraintBlock(
-        new AutoDiffFunction<Hs71Equality, 1, 4>(new Hs71Equality), x);
-    if (bounds_as_block) {
-      bounds = problem.AddConstraintBlock(
-          new AutoDiffFunction<Identity4, 4, 4>(new Identity4),
-          new BoxSet({1, 1, 1, 1}, {5, 5, 5, 5}), x);
-    } else {
-      for (int i = 0; i < 4; ++i) {
-        problem.objective()->SetParameterLowerBound(x, i, 1.0);
-        problem.objective()->SetParameterUpperBound(x, i, 5.0);
-      }
-    }
-  }
-
-  double x[4];
-  Problem problem;
-  ConstraintBlockId inequality = nullptr;
-  ConstraintBlockId equality = nullptr;
-  ConstraintBlockId bounds = nullptr;
-};
-
-constexpr double kHs71Start[4] = {1.0, 5.0, 5.0, 1.0};
+using testing::Hs71;
+using testing::kHs71OptimalCost;
+using testing::kHs71Start;
+using testing::RelativePoseError;
 
 // Records every IterationSummary the solver reports.
 class Recorder : public IterationCallback {
@@ -605,8 +537,7 @@ TEST(SolverTest, FunctionToleranceStopsUnconstrainedSolvesLikeCeres) {
   // the dual tolerance alone.
   constexpr double kNoBound = std::numeric_limits<double>::infinity();
   double m, c;
-  const Solver::Summary tight =
-      SolveCurveFit(TightOptions(), kNoBound, &m, &c);
+  const Solver::Summary tight = SolveCurveFit(TightOptions(), kNoBound, &m, &c);
   ASSERT_EQ(tight.termination_type, TerminationType::CONVERGENCE);
 
   Solver::Options options = TightOptions();
@@ -694,8 +625,7 @@ TEST(SolverTest, ObjectiveScalingKeepsTheUsersUnits) {
     double x = 0.0;
     Problem problem;
     problem.objective()->AddResidualBlock(
-        new ceres::AutoDiffCostFunction<SteepParabola, 1, 1>(
-            new SteepParabola),
+        new ceres::AutoDiffCostFunction<SteepParabola, 1, 1>(new SteepParabola),
         nullptr, &x);
     const ConstraintBlockId id = problem.AddInequalityConstraintBlock(
         new AutoDiffFunction<AtMostOne, 1, 1>(new AtMostOne), &x);
@@ -707,8 +637,8 @@ TEST(SolverTest, ObjectiveScalingKeepsTheUsersUnits) {
         << max_gradient << "\n"
         << summary.FullReport();
     // ∇F(0) = −6e4: scaled by 100/6e4 when enabled.
-    EXPECT_NEAR(summary.objective_scale,
-                max_gradient > 0.0 ? 100.0 / 6e4 : 1.0, 1e-12);
+    EXPECT_NEAR(summary.objective_scale, max_gradient > 0.0 ? 100.0 / 6e4 : 1.0,
+                1e-12);
     EXPECT_NEAR(x, 1.0, 1e-9);
     EXPECT_NEAR(problem.GetMultipliers(id)[0], 4e4, 1e-5);
     EXPECT_NEAR(summary.initial_cost, 9e4, 1e-6);
@@ -773,8 +703,7 @@ TEST(SolverTest, ConstraintScalingKeepsTheUsersUnits) {
                 1000.0 * std::abs(x[0] + x[1] - 1.0), 1e-12);
     EXPECT_LE(summary.dual_infeasibility, options.dual_tolerance);
     if (max_gradient > 0.0) {
-      EXPECT_THAT(summary.FullReport(),
-                  HasSubstr("Scaled constraint outputs"));
+      EXPECT_THAT(summary.FullReport(), HasSubstr("Scaled constraint outputs"));
     }
   }
 }
@@ -862,7 +791,8 @@ struct SteepExponential {
   }
 };
 
-TEST(SolverTest, RepeatedSecondOrderCorrectionsFollowAStronglyCurvedConstraint) {
+TEST(SolverTest,
+     RepeatedSecondOrderCorrectionsFollowAStronglyCurvedConstraint) {
   // One correction cancels the constraint's second-order error along the
   // step and leaves the rest, which 1/μ = 10⁶ magnifies: the search cuts
   // most steps. A second one, from the error left at the corrected point,
@@ -892,35 +822,6 @@ TEST(SolverTest, RepeatedSecondOrderCorrectionsFollowAStronglyCurvedConstraint) 
 }
 
 // --- Poses with quaternion blocks and equality constraints -------------------
-
-// Relative-pose error between poses a and b (positions p, unit quaternions q
-// in Eigen order), in the style of Ceres's pose_graph_3d example: the
-// measured relative position and the angle error of the relative rotation.
-struct RelativePoseError {
-  RelativePoseError(const Eigen::Vector3d& p_ab, const Eigen::Quaterniond& q_ab)
-      : p_ab_measured(p_ab), q_ab_measured(q_ab) {}
-
-  template <typename T>
-  bool operator()(const T* p_a_ptr, const T* q_a_ptr, const T* p_b_ptr,
-                  const T* q_b_ptr, T* residuals) const {
-    Eigen::Map<const Eigen::Matrix<T, 3, 1>> p_a(p_a_ptr);
-    Eigen::Map<const Eigen::Quaternion<T>> q_a(q_a_ptr);
-    Eigen::Map<const Eigen::Matrix<T, 3, 1>> p_b(p_b_ptr);
-    Eigen::Map<const Eigen::Quaternion<T>> q_b(q_b_ptr);
-    const Eigen::Quaternion<T> q_a_inverse = q_a.conjugate();
-    const Eigen::Quaternion<T> q_ab = q_a_inverse * q_b;
-    const Eigen::Matrix<T, 3, 1> p_ab = q_a_inverse * (p_b - p_a);
-    const Eigen::Quaternion<T> delta_q =
-        q_ab_measured.template cast<T>() * q_ab.conjugate();
-    Eigen::Map<Eigen::Matrix<T, 6, 1>> r(residuals);
-    r.template head<3>() = p_ab - p_ab_measured.template cast<T>();
-    r.template tail<3>() = T(2.0) * delta_q.vec();
-    return true;
-  }
-
-  Eigen::Vector3d p_ab_measured;
-  Eigen::Quaterniond q_ab_measured;
-};
 
 constexpr double kPoseDistance = 1.5;
 
