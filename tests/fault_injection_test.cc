@@ -15,6 +15,7 @@
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "proxnlp/proxnlp.h"
+#include "solve_expectations.h"
 #include "test_problems.h"
 
 namespace proxnlp {
@@ -26,6 +27,7 @@ using testing::Hs71Functions;
 using testing::kHs71OptimalCost;
 using testing::kHs71Solution;
 using testing::kHs71Start;
+using testing::SaysWhy;
 
 // Records every IterationSummary.
 class Recorder : public IterationCallback {
@@ -334,7 +336,7 @@ TEST(FaultInjection, MostEvaluationsFailingEndsCleanly) {
     EXPECT_TRUE(summary.termination_type == TerminationType::CONVERGENCE ||
                 summary.termination_type == TerminationType::NO_CONVERGENCE)
         << summary.FullReport();
-    EXPECT_FALSE(summary.message.empty());
+    EXPECT_THAT(summary.message, SaysWhy(summary.termination_type));
     EXPECT_TRUE(summary.IsSolutionUsable());
     for (int i = 0; i < 4; ++i) {
       EXPECT_TRUE(std::isfinite(flaky.hs71.x[i]));

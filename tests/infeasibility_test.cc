@@ -13,11 +13,13 @@
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "proxnlp/proxnlp.h"
+#include "solve_expectations.h"
 
 namespace proxnlp {
 namespace {
 
 using ::testing::HasSubstr;
+using testing::SaysWhy;
 
 // r = x − target, for a block of size N.
 template <int N>
@@ -332,7 +334,7 @@ TEST(Degenerate, NoMultiplierExistsAtTheSolution) {
   EXPECT_TRUE(summary.termination_type == TerminationType::CONVERGENCE ||
               summary.termination_type == TerminationType::NO_CONVERGENCE)
       << summary.FullReport();
-  EXPECT_FALSE(summary.message.empty());
+  EXPECT_THAT(summary.message, SaysWhy(summary.termination_type));
   EXPECT_TRUE(summary.IsSolutionUsable());
   EXPECT_LT(std::abs(x), 1e-2);
 }

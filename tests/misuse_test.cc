@@ -139,9 +139,9 @@ void ExpectSolveFails(const Solver::Options& options, ValidProblem* valid,
   EXPECT_EQ(valid->x[1], -0.25);
   EXPECT_EQ(valid->problem.GetMultipliers(valid->constraint),
             std::vector<double>{0.125});
-  // Reports are built without crashing from a failed summary.
-  EXPECT_FALSE(summary.BriefReport().empty());
-  EXPECT_FALSE(summary.FullReport().empty());
+  // Reports are built without crashing from a failed summary, and say why.
+  EXPECT_THAT(summary.BriefReport(), HasSubstr(summary.message));
+  EXPECT_THAT(summary.FullReport(), HasSubstr(summary.message));
 }
 
 void ExpectSolveFails(ValidProblem* valid,

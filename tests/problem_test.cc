@@ -554,7 +554,7 @@ TEST(ProblemTest, SolveOfNullProblemFails) {
   Solver::Summary summary;
   Solve(Solver::Options(), nullptr, &summary);
   EXPECT_EQ(summary.termination_type, TerminationType::FAILURE);
-  EXPECT_FALSE(summary.message.empty());
+  EXPECT_THAT(summary.message, HasSubstr("Problem is null"));
 }
 
 }  // namespace

@@ -1374,7 +1374,7 @@ TEST(SolverTest, ContradictoryInequalitiesAreInfeasible) {
       << summary.FullReport();
   // The least violation ½(x + 1)₊² + ½(1 − x)₊² is at x = 0, violation 1.
   EXPECT_NEAR(summary.primal_infeasibility, 1.0, 1e-6);
-  EXPECT_FALSE(summary.message.empty());
+  EXPECT_THAT(summary.message, HasSubstr("not feasible"));
 }
 
 }  // namespace

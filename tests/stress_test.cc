@@ -14,9 +14,11 @@
 #include <string>
 #include <vector>
 
+#include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "proxnlp/proxnlp.h"
 #include "random_problem.h"
+#include "solve_expectations.h"
 
 namespace proxnlp {
 namespace {
@@ -24,6 +26,8 @@ namespace {
 using test::Random;
 using test::RandomProblem;
 using test::RandomProblemOptions;
+using ::testing::HasSubstr;
+using testing::SaysWhy;
 
 constexpr int kNumCases = 1000;
 
@@ -81,12 +85,14 @@ TEST(Stress, RandomProblemsEndWithAStatusAndNeverAWrongConvergence) {
     Solve(RandomOptions(seed), random_problem.problem.get(), &summary);
     ++outcomes[summary.termination_type];
 
-    EXPECT_FALSE(summary.message.empty());
-    EXPECT_FALSE(summary.BriefReport().empty());
-    EXPECT_FALSE(summary.FullReport().empty());
+    EXPECT_THAT(summary.message, SaysWhy(summary.termination_type));
+    EXPECT_THAT(summary.BriefReport(),
+                HasSubstr(ToString(summary.termination_type)));
+    EXPECT_THAT(summary.FullReport(), HasSubstr(summary.message));
     if (random_problem.expect_misuse || !start_finite) {
       EXPECT_EQ(summary.termination_type, TerminationType::FAILURE)
           << summary.message;
+      EXPECT_THAT(summary.message, HasSubstr("Invalid problem: "));
     }
     const bool clean = !random_problem.expect_misuse && start_finite;
     num_clean += clean;
