@@ -27,17 +27,8 @@ using testing::Hs71Functions;
 using testing::kHs71OptimalCost;
 using testing::kHs71Solution;
 using testing::kHs71Start;
+using testing::Recorder;
 using testing::SaysWhy;
-
-// Records every IterationSummary.
-class Recorder : public IterationCallback {
- public:
-  CallbackReturnType operator()(const IterationSummary& summary) override {
-    rows.push_back(summary);
-    return ceres::SOLVER_CONTINUE;
-  }
-  std::vector<IterationSummary> rows;
-};
 
 void ExpectEveryRowFinite(const Recorder& recorder) {
   for (const IterationSummary& row : recorder.rows) {
@@ -301,8 +292,8 @@ struct FlakyHs71 {
 class EveryKthEvaluationFails : public ::testing::TestWithParam<int> {};
 
 // With one failure in five evaluations or fewer the solve converges to the
-// solution, within the default iteration limit (67, 39 and 28 iterations
-// for k = 5, 7, 11, against 14 without failures).
+// solution within the default iteration limit (with several times the
+// iterations of the solve without failures: each failure cuts a step).
 TEST_P(EveryKthEvaluationFails, Hs71StillConvergesToTheSolution) {
   const int k = GetParam();
   FlakyHs71 flaky(k);

@@ -19,6 +19,7 @@
 #include "gtest/gtest.h"
 #include "hs/hs_all.h"
 #include "hs/proxnlp_driver.h"
+#include "solve_expectations.h"
 
 namespace proxnlp_hs {
 namespace {
@@ -37,12 +38,13 @@ struct FindProblem<kNumber, std::tuple<P, Ps...>> {
       typename FindProblem<kNumber, std::tuple<Ps...>>::type>;
 };
 
-// One proxnlp solve of P with the benchmark's settings.
+// One proxnlp solve of P, with the benchmark's settings by default.
 template <class P>
-SolveRecord SolveOnce() {
+SolveRecord SolveOnce(
+    const proxnlp::Solver::Options& options = BenchmarkProxnlpOptions()) {
   TimingOptions once;
   once.min_solves = once.max_solves = 1;
-  return SolveWithProxnlp<P>(BenchmarkProxnlpOptions(), once);
+  return SolveWithProxnlp<P>(options, once);
 }
 
 constexpr double kMaxViolation = 1e-6;
@@ -112,8 +114,8 @@ HS_SUBSET_TEST(109, MixedBadlyScaled)
 
 #undef HS_SUBSET_TEST
 
-// Issue 3's goal for HS71 with the benchmark's settings: at most 10
-// iterations (IPOPT needs 8; 9 today).
+// A goal of the project (issue 3), not a measurement: HS71 with the
+// benchmark's settings in at most 10 iterations, within two of IPOPT's 8.
 TEST(HsSubset, Tp71InAtMostTenIterations) {
   using P = FindProblem<71, AllProblems>::type;
   const SolveRecord r = SolveOnce<P>();
@@ -123,17 +125,25 @@ TEST(HsSubset, Tp71InAtMostTenIterations) {
 
 // TP 2 (Rosenbrock with the bound x₂ ≥ 1.5, active at the solution the
 // book's x*, f* = 0.050426): its full steps cross the bound, and the
-// nonmonotone test let the projected iterates rise and fall for 24
-// iterations; the monotone test after the first such rise takes 8
-// (docs/algorithm.md, "The line search").
-TEST(HsSubset, Tp2OnItsBoundInAtMostTwelveIterations) {
+// nonmonotone test let the projected iterates rise and fall for many
+// iterations. With only hard bounds the search turns monotone after the
+// first rise of the merit (docs/algorithm.md, "The line search"), so the
+// merit rises at most once.
+TEST(HsSubset, Tp2OnItsBoundWithTheMeritRisingAtMostOnce) {
   using P = FindProblem<2, AllProblems>::type;
-  const SolveRecord r = SolveOnce<P>();
+  proxnlp::testing::Recorder recorder;
+  proxnlp::Solver::Options options = BenchmarkProxnlpOptions();
+  options.callbacks = {&recorder};
+  const SolveRecord r = SolveOnce<P>(options);
   EXPECT_TRUE(r.converged) << r.status;
   EXPECT_LE(r.violation, kMaxViolation);
   const std::vector<double> x_star = P::Solution();
   EXPECT_NEAR(r.f, P::Objective(x_star.data()), kObjectiveTolerance);
-  EXPECT_LE(r.iterations, 12);
+  int num_rises = 0;
+  for (size_t k = 1; k < recorder.rows.size(); ++k) {
+    num_rises += recorder.rows[k].merit > recorder.rows[k - 1].merit;
+  }
+  EXPECT_LE(num_rises, 1) << r.iterations << " iterations";
 }
 
 }  // namespace

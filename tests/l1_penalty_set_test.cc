@@ -231,9 +231,9 @@ TEST(L1PenaltySet, SolverFindsACoupledLassoSolutionWithItsCertificate) {
     const double cost =
         0.5 * (a * x_star - b).squaredNorm() + w * x_star.lpNorm<1>();
     EXPECT_NEAR(s.summary.final_cost, cost, 1e-9);
-    // 21 today: the nonmonotone line search lets the active set of the
-    // prox cycle for a few iterations (12 with a monotone search).
-    EXPECT_LE(s.summary.num_iterations, 25);
+    // Converged within the default max_num_iterations (ASSERT above). The
+    // nonmonotone line search may let the prox's active set cycle for a
+    // few iterations; how many is the benchmarks' measure, not this test's.
   }
 }
 

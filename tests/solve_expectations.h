@@ -16,6 +16,16 @@
 
 namespace proxnlp::testing {
 
+// Records every IterationSummary a solve reports.
+class Recorder : public IterationCallback {
+ public:
+  CallbackReturnType operator()(const IterationSummary& summary) override {
+    rows.push_back(summary);
+    return ceres::SOLVER_CONTINUE;
+  }
+  std::vector<IterationSummary> rows;
+};
+
 // The message of a solve that ended with `type` says why: the tolerance
 // met, the limit reached, that no feasible point was found, that a
 // callback asked, or (FAILURE) which block or term failed or was misused.

@@ -14,6 +14,7 @@
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "proxnlp/proxnlp.h"
+#include "solve_expectations.h"
 #include "test_problems.h"
 
 namespace proxnlp {
@@ -21,20 +22,14 @@ namespace {
 
 using ::testing::HasSubstr;
 
+using testing::FinalConvergenceOrder;
 using testing::Hs71;
 using testing::kHs71OptimalCost;
 using testing::kHs71Start;
+using testing::KktResidual;
+using testing::kSuperlinearOrder;
+using testing::Recorder;
 using testing::RelativePoseError;
-
-// Records every IterationSummary the solver reports.
-class Recorder : public IterationCallback {
- public:
-  CallbackReturnType operator()(const IterationSummary& summary) override {
-    rows.push_back(summary);
-    return ceres::SOLVER_CONTINUE;
-  }
-  std::vector<IterationSummary> rows;
-};
 
 // Returns `answer` from iteration `at_iteration` on.
 class StopAt : public IterationCallback {
@@ -116,8 +111,10 @@ TEST(SolverTest, Hs71ConvergesToKnownSolutionWithKktMultipliers) {
 
   EXPECT_EQ(summary.num_bound_constraints, 4);  // one per bounded coordinate
   EXPECT_EQ(summary.num_constraint_blocks, 2);
-  // Regression guard on the iteration count.
-  EXPECT_LE(summary.num_iterations, 20);
+  // Newton's method with the exact Hessian at a regular solution (LICQ and
+  // strict complementarity hold at x*): the last step is quadratic.
+  EXPECT_GE(FinalConvergenceOrder(summary.iterations), kSuperlinearOrder)
+      << summary.FullReport();
 }
 
 // --- Equality-constrained QP -------------------------------------------------
@@ -763,9 +760,15 @@ TEST(SolverTest, SecondOrderCorrectionTakesFullStepsAlongACurvedConstraint) {
     }
     ASSERT_EQ(summary.termination_type, TerminationType::CONVERGENCE)
         << summary.FullReport();
-    // Two cut steps far from x* (8 iterations in all when written).
-    EXPECT_LE(cut_steps, 2);
-    EXPECT_LE(summary.num_iterations, 10);
+    // Near x* (KKT residual below 0.1) every step is full, where the
+    // Maratos effect cuts the straight ones, and the convergence is fast.
+    for (size_t k = 1; k < summary.iterations.size(); ++k) {
+      if (KktResidual(summary.iterations[k - 1]) < 0.1) {
+        EXPECT_EQ(summary.iterations[k].step_size, 1.0) << "iteration " << k;
+      }
+    }
+    EXPECT_GE(FinalConvergenceOrder(summary.iterations), kSuperlinearOrder)
+        << summary.FullReport();
     EXPECT_NEAR(x[0], 1.0, 1e-9);
     EXPECT_NEAR(x[1], 0.0, 1e-9);
     // ∇f + λ∇c = (3, 0) + λ(2, 0) = 0.
@@ -1038,13 +1041,12 @@ TEST(SolverTest, ResolveFromSolutionWithItsMultipliersStopsAtOnce) {
   Solve(TightOptions(), &hs71.problem, &first);
   ASSERT_EQ(first.termination_type, TerminationType::CONVERGENCE);
   // The Problem keeps the solution and its multipliers: solving again starts
-  // at a KKT point.
+  // at a point that passes the same convergence test, so no step is taken.
   Solver::Summary second;
   Solve(TightOptions(), &hs71.problem, &second);
   ASSERT_EQ(second.termination_type, TerminationType::CONVERGENCE)
       << second.FullReport();
-  EXPECT_LT(second.num_iterations, first.num_iterations);
-  EXPECT_LE(second.num_iterations, 2);
+  EXPECT_EQ(second.num_iterations, 0) << second.FullReport();
   EXPECT_NEAR(second.final_cost, kHs71OptimalCost, 1e-8);
 }
 
@@ -1274,7 +1276,20 @@ TEST(SolverTest, HardBoundsKeepEveryEvaluatedPointInTheBox) {
   EXPECT_NEAR(x[1], -3.0, 1e-8);
   EXPECT_LE(summary.dual_infeasibility, options.dual_tolerance);
   EXPECT_NEAR(problem.GetMultipliers(sum)[0], 0.0, 1e-10);
-  EXPECT_LE(summary.num_iterations, 5);
+
+  // The constraint, inactive from start to end, costs no iteration: the
+  // solve takes no more than with the bound alone.
+  double y[2] = {-1.0, 0.0};
+  Problem bound_only;
+  bound_only.objective()->AddResidualBlock(
+      new ceres::AutoDiffCostFunction<PullRight, 2, 2>(new PullRight), nullptr,
+      y);
+  bound_only.objective()->SetParameterUpperBound(y, 0, 0.0);
+  Solver::Summary bound_only_summary;
+  Solve(options, &bound_only, &bound_only_summary);
+  ASSERT_EQ(bound_only_summary.termination_type, TerminationType::CONVERGENCE)
+      << bound_only_summary.FullReport();
+  EXPECT_LE(summary.num_iterations, bound_only_summary.num_iterations);
 }
 
 // --- Termination outcomes ----------------------------------------------------
