@@ -1,79 +1,37 @@
-// Tests of SO3Manifold: Ceres's manifold invariants, the exponential against
-// Eigen's angle-axis, Taylor checks of both Jacobians, accuracy near the
-// identity and continuity through rotation angle π, and use in plain Ceres.
+// Tests particular to SO3Manifold: Plus as the quaternion product with the
+// rotation vector's quaternion (its sign included, which the rotation
+// matrix does not show), accuracy near the identity, continuity through
+// rotation angle π and the antipodal quaternion. What it shares with the
+// other Lie groups (Ceres's manifold invariants, the matrix exponential,
+// the Jacobians, use in plain Ceres) is in lie_group_manifold_test.cc.
 
 #include "proxnlp/so3_manifold.h"
 
-#include <cmath>
 #include <random>
-#include <vector>
 
 #include "Eigen/Core"
 #include "Eigen/Geometry"
-#include "ceres/autodiff_cost_function.h"
-#include "ceres/manifold_test_utils.h"
-#include "ceres/problem.h"
-#include "ceres/solver.h"
-#include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "lie_group_test_utils.h"
 
 namespace proxnlp {
 namespace {
 
-using ceres::HasCorrectMinusJacobianAt;
-using ceres::HasCorrectPlusJacobianAt;
-using ceres::HasCorrectRightMultiplyByPlusJacobianAt;
-using ceres::MinusPlusIsIdentityAt;
-using ceres::MinusPlusJacobianIsIdentityAt;
-using ceres::PlusMinusIsIdentityAt;
-using ceres::Vector;
-using ceres::XMinusXIsZeroAt;
-using ceres::XPlusZeroIsXAt;
-using testing::ExpectFirstOrderTaylor;
-using testing::QuaternionWithAngle;
+using Traits = testing::SO3Traits;
+using testing::kPi;
 using testing::RandomVector;
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kTolerance = 1e-9;
-
 Eigen::Vector4d Plus(const Eigen::Vector4d& q, const Eigen::Vector3d& delta) {
-  Eigen::Vector4d result;
-  EXPECT_TRUE(SO3Manifold().Plus(q.data(), delta.data(), result.data()));
-  return result;
+  return Traits::Plus(q, delta);
 }
 
 Eigen::Vector3d Minus(const Eigen::Vector4d& p, const Eigen::Vector4d& q) {
-  Eigen::Vector3d result;
-  EXPECT_TRUE(SO3Manifold().Minus(p.data(), q.data(), result.data()));
-  return result;
-}
-
-// Rotation angles of x: the identity, tiny, generic, around π (where w
-// changes sign) and above π.
-const std::vector<double> kAngles = {0.0,        1e-9, 0.7,        2.5,
-                                     kPi - 1e-7, kPi,  kPi + 1e-7, 4.0};
-
-TEST(SO3Manifold, InvariantsHoldAtPointsFromIdentityToBeyondPi) {
-  std::mt19937 rng(7);
-  const SO3Manifold manifold;
-  // Steps from small to just below π. (The invariants are relative: for a
-  // step of size s they can hold only to ε/s, since Plus rounds to ε; the
-  // series range is covered by TinyStepsKeepFullRelativeAccuracy at the
-  // identity, where no rounding of x intervenes.)
-  for (double angle : kAngles) {
-    for (double step : {1e-5, 0.3, kPi - 1e-3}) {
-      SCOPED_TRACE("angle " + std::to_string(angle) + ", step " +
-                   std::to_string(step));
-      const Vector x = QuaternionWithAngle(angle, &rng);
-      const Vector delta = RandomVector(3, 1.0, &rng).normalized() * step;
-      const Vector y = QuaternionWithAngle(3.0 * angle / 4.0 + 0.2, &rng);
-      EXPECT_THAT_MANIFOLD_INVARIANTS_HOLD(manifold, x, delta, y, kTolerance);
-    }
-  }
+  return Traits::Minus(p, q);
 }
 
 TEST(SO3Manifold, ExpIsTheRotationVectorAndPerturbsOnTheRight) {
+  // As quaternions, not only as rotations: the sign of Plus's result is
+  // that of q ⊗ q(δ), for angles of δ beyond π too.
   std::mt19937 rng(11);
   for (double angle : {1e-12, 1e-5, 0.4, 3.0, kPi, 5.0}) {
     const Eigen::Vector3d axis = RandomVector(3, 1.0, &rng).normalized();
@@ -85,32 +43,6 @@ TEST(SO3Manifold, ExpIsTheRotationVectorAndPerturbsOnTheRight) {
     const Eigen::Vector4d actual = Plus(q.coeffs(), delta);
     EXPECT_LT((actual - expected.coeffs()).norm(), 1e-15 * 8)
         << "angle " << angle;
-  }
-}
-
-TEST(SO3Manifold, JacobiansPassFirstOrderTaylorChecks) {
-  std::mt19937 rng(13);
-  const SO3Manifold manifold;
-  for (double angle : kAngles) {
-    SCOPED_TRACE("angle " + std::to_string(angle));
-    const Eigen::Vector4d x = QuaternionWithAngle(angle, &rng);
-    Eigen::Matrix<double, 4, 3, Eigen::RowMajor> plus_jacobian;
-    Eigen::Matrix<double, 3, 4, Eigen::RowMajor> minus_jacobian;
-    ASSERT_TRUE(manifold.PlusJacobian(x.data(), plus_jacobian.data()));
-    ASSERT_TRUE(manifold.MinusJacobian(x.data(), minus_jacobian.data()));
-    for (int trial = 0; trial < 3; ++trial) {
-      ExpectFirstOrderTaylor(
-          [&](const Eigen::VectorXd& delta) {
-            return Eigen::VectorXd(Plus(x, delta));
-          },
-          Eigen::VectorXd::Zero(3), plus_jacobian, RandomVector(3, 1.0, &rng));
-      // Ambient directions, off the unit sphere too.
-      ExpectFirstOrderTaylor(
-          [&](const Eigen::VectorXd& p) {
-            return Eigen::VectorXd(Minus(p, x));
-          },
-          x, minus_jacobian, RandomVector(4, 1.0, &rng));
-    }
   }
 }
 
@@ -145,47 +77,6 @@ TEST(SO3Manifold, TheAntipodalQuaternionIsAtZeroDistance) {
   // −q is the same rotation as q and Log(−1) has no axis: documented as 0.
   const Eigen::Vector4d q = Eigen::Vector4d(0.1, 0.2, -0.3, 0.9).normalized();
   EXPECT_EQ(Minus(-q, q), Eigen::Vector3d::Zero());
-}
-
-// R(q) a − b, with q mapped in Eigen's order.
-struct RotatedPointError {
-  RotatedPointError(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
-      : a(a), b(b) {}
-  template <typename T>
-  bool operator()(const T* q, T* residual) const {
-    const Eigen::Map<const Eigen::Quaternion<T>> rotation(q);
-    Eigen::Map<Eigen::Matrix<T, 3, 1>> error(residual);
-    error = rotation * a.cast<T>() - b.cast<T>();
-    return true;
-  }
-  Eigen::Vector3d a, b;
-};
-
-TEST(SO3Manifold, PlainCeresRecoversARotationFromPointPairs) {
-  std::mt19937 rng(17);
-  // A rotation of angle 3 (close to π) from the identity start.
-  const Eigen::Quaterniond truth(
-      Eigen::AngleAxisd(3.0, Eigen::Vector3d(1.0, -1.0, 0.5).normalized()));
-  Eigen::Vector4d q(0.0, 0.0, 0.0, 1.0);
-  ceres::Problem problem;
-  for (int i = 0; i < 5; ++i) {
-    const Eigen::Vector3d a = RandomVector(3, 1.0, &rng);
-    problem.AddResidualBlock(
-        new ceres::AutoDiffCostFunction<RotatedPointError, 3, 4>(
-            new RotatedPointError(a, truth * a)),
-        nullptr, q.data());
-  }
-  problem.SetManifold(q.data(), new SO3Manifold);
-  ceres::Solver::Options options;
-  options.function_tolerance = 1e-16;
-  options.gradient_tolerance = 1e-16;
-  options.parameter_tolerance = 1e-16;
-  ceres::Solver::Summary summary;
-  ceres::Solve(options, &problem, &summary);
-  ASSERT_TRUE(summary.IsSolutionUsable()) << summary.BriefReport();
-  // Equal as rotations (q and −q alike).
-  EXPECT_NEAR(std::abs(Eigen::Quaterniond(q).dot(truth)), 1.0, 1e-12);
-  EXPECT_NEAR(q.norm(), 1.0, 1e-12);
 }
 
 }  // namespace
