@@ -61,7 +61,8 @@ struct Identity4 {
 };
 
 // The three functions of HS71, which a test may wrap (to inject faults, to
-// count calls) before Hs71 adds them.
+// count calls) before Hs71 adds them. Hs71's problem takes ownership: a
+// field may be replaced only by a function that owns the one it replaces.
 struct Hs71Functions {
   ceres::CostFunction* objective =
       new AutoDiffFunction<Hs71Objective, 1, 4>(new Hs71Objective);
