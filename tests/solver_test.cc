@@ -14,95 +14,22 @@
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "proxnlp/proxnlp.h"
+#include "solve_expectations.h"
+#include "test_problems.h"
 
 namespace proxnlp {
 namespace {
 
 using ::testing::HasSubstr;
 
-// --- HS71 --------------------------------------------------------------------
-//
-//   min  x1 x4 (x1 + x2 + x3) + x3
-//   s.t. 25 − x1 x2 x3 x4 ≤ 0,   x1² + x2² + x3² + x4² − 40 = 0,
-//        1 ≤ xi ≤ 5.
-
-constexpr double kHs71OptimalCost = 17.0140172891519;
-
-struct Hs71Objective {
-  template <typename T>
-  bool operator()(const T* x, T* f) const {
-    f[0] = x[0] * x[3] * (x[0] + x[1] + x[2]) + x[2];
-    return true;
-  }
-};
-
-struct Hs71Inequality {
-  template <typename T>
-  bool operator()(const T* x, T* c) const {
-    c[0] = T(25.0) - x[0] * x[1] * x[2] * x[3];
-    return true;
-  }
-};
-
-struct Hs71Equality {
-  template <typename T>
-  bool operator()(const T* x, T* c) const {
-    c[0] = x[0] * x[0] + x[1] * x[1] + x[2] * x[2] + x[3] * x[3] - T(40.0);
-    return true;
-  }
-};
-
-// The bounds 1 ≤ x ≤ 5 written as a constraint block (identity in a BoxSet),
-// so that every multiplier of the problem is visible to Get/SetMultipliers.
-struct Identity4 {
-  template <typename T>
-  bool operator()(const T* x, T* c) const {
-    for (int i = 0; i < 4; ++i) c[i] = x[i];
-    return true;
-  }
-};
-
-// HS71 built in place (Problem is not copyable). With `bounds_as_block`, the
-// bounds are a BoxSet constraint block instead of parameter bounds.
-struct Hs71 {
-  explicit Hs71(const double (&x0)[4], bool bounds_as_block = false) {
-    std::copy(x0, x0 + 4, x);
-    problem.AddObjectiveTerm(
-        new AutoDiffFunction<Hs71Objective, 1, 4>(new Hs71Objective), x);
-    inequality = problem.AddInequalityConstraintBlock(
-        new AutoDiffFunction<Hs71Inequality, 1, 4>(new Hs71Inequality), x);
-    equality = problem.AddEqualityConstraintBlock(
-        new AutoDiffFunction<Hs71Equality, 1, 4>(new Hs71Equality), x);
-    if (bounds_as_block) {
-      bounds = problem.AddConstraintBlock(
-          new AutoDiffFunction<Identity4, 4, 4>(new Identity4),
-          new BoxSet({1, 1, 1, 1}, {5, 5, 5, 5}), x);
-    } else {
-      for (int i = 0; i < 4; ++i) {
-        problem.objective()->SetParameterLowerBound(x, i, 1.0);
-        problem.objective()->SetParameterUpperBound(x, i, 5.0);
-      }
-    }
-  }
-
-  double x[4];
-  Problem problem;
-  ConstraintBlockId inequality = nullptr;
-  ConstraintBlockId equality = nullptr;
-  ConstraintBlockId bounds = nullptr;
-};
-
-constexpr double kHs71Start[4] = {1.0, 5.0, 5.0, 1.0};
-
-// Records every IterationSummary the solver reports.
-class Recorder : public IterationCallback {
- public:
-  CallbackReturnType operator()(const IterationSummary& summary) override {
-    rows.push_back(summary);
-    return ceres::SOLVER_CONTINUE;
-  }
-  std::vector<IterationSummary> rows;
-};
+using testing::FinalConvergenceOrder;
+using testing::Hs71;
+using testing::kHs71OptimalCost;
+using testing::kHs71Start;
+using testing::KktResidual;
+using testing::kSuperlinearOrder;
+using testing::Recorder;
+using testing::RelativePoseError;
 
 // Returns `answer` from iteration `at_iteration` on.
 class StopAt : public IterationCallback {
@@ -184,8 +111,10 @@ TEST(SolverTest, Hs71ConvergesToKnownSolutionWithKktMultipliers) {
 
   EXPECT_EQ(summary.num_bound_constraints, 4);  // one per bounded coordinate
   EXPECT_EQ(summary.num_constraint_blocks, 2);
-  // Regression guard on the iteration count.
-  EXPECT_LE(summary.num_iterations, 20);
+  // Newton's method with the exact Hessian at a regular solution (LICQ and
+  // strict complementarity hold at x*): the last step is quadratic.
+  EXPECT_GE(FinalConvergenceOrder(summary.iterations), kSuperlinearOrder)
+      << summary.FullReport();
 }
 
 // --- Equality-constrained QP -------------------------------------------------
@@ -605,8 +534,7 @@ TEST(SolverTest, FunctionToleranceStopsUnconstrainedSolvesLikeCeres) {
   // the dual tolerance alone.
   constexpr double kNoBound = std::numeric_limits<double>::infinity();
   double m, c;
-  const Solver::Summary tight =
-      SolveCurveFit(TightOptions(), kNoBound, &m, &c);
+  const Solver::Summary tight = SolveCurveFit(TightOptions(), kNoBound, &m, &c);
   ASSERT_EQ(tight.termination_type, TerminationType::CONVERGENCE);
 
   Solver::Options options = TightOptions();
@@ -694,8 +622,7 @@ TEST(SolverTest, ObjectiveScalingKeepsTheUsersUnits) {
     double x = 0.0;
     Problem problem;
     problem.objective()->AddResidualBlock(
-        new ceres::AutoDiffCostFunction<SteepParabola, 1, 1>(
-            new SteepParabola),
+        new ceres::AutoDiffCostFunction<SteepParabola, 1, 1>(new SteepParabola),
         nullptr, &x);
     const ConstraintBlockId id = problem.AddInequalityConstraintBlock(
         new AutoDiffFunction<AtMostOne, 1, 1>(new AtMostOne), &x);
@@ -707,8 +634,8 @@ TEST(SolverTest, ObjectiveScalingKeepsTheUsersUnits) {
         << max_gradient << "\n"
         << summary.FullReport();
     // ∇F(0) = −6e4: scaled by 100/6e4 when enabled.
-    EXPECT_NEAR(summary.objective_scale,
-                max_gradient > 0.0 ? 100.0 / 6e4 : 1.0, 1e-12);
+    EXPECT_NEAR(summary.objective_scale, max_gradient > 0.0 ? 100.0 / 6e4 : 1.0,
+                1e-12);
     EXPECT_NEAR(x, 1.0, 1e-9);
     EXPECT_NEAR(problem.GetMultipliers(id)[0], 4e4, 1e-5);
     EXPECT_NEAR(summary.initial_cost, 9e4, 1e-6);
@@ -773,8 +700,7 @@ TEST(SolverTest, ConstraintScalingKeepsTheUsersUnits) {
                 1000.0 * std::abs(x[0] + x[1] - 1.0), 1e-12);
     EXPECT_LE(summary.dual_infeasibility, options.dual_tolerance);
     if (max_gradient > 0.0) {
-      EXPECT_THAT(summary.FullReport(),
-                  HasSubstr("Scaled constraint outputs"));
+      EXPECT_THAT(summary.FullReport(), HasSubstr("Scaled constraint outputs"));
     }
   }
 }
@@ -834,9 +760,15 @@ TEST(SolverTest, SecondOrderCorrectionTakesFullStepsAlongACurvedConstraint) {
     }
     ASSERT_EQ(summary.termination_type, TerminationType::CONVERGENCE)
         << summary.FullReport();
-    // Two cut steps far from x* (8 iterations in all when written).
-    EXPECT_LE(cut_steps, 2);
-    EXPECT_LE(summary.num_iterations, 10);
+    // Near x* (KKT residual below 0.1) every step is full, where the
+    // Maratos effect cuts the straight ones, and the convergence is fast.
+    for (size_t k = 1; k < summary.iterations.size(); ++k) {
+      if (KktResidual(summary.iterations[k - 1]) < 0.1) {
+        EXPECT_EQ(summary.iterations[k].step_size, 1.0) << "iteration " << k;
+      }
+    }
+    EXPECT_GE(FinalConvergenceOrder(summary.iterations), kSuperlinearOrder)
+        << summary.FullReport();
     EXPECT_NEAR(x[0], 1.0, 1e-9);
     EXPECT_NEAR(x[1], 0.0, 1e-9);
     // ∇f + λ∇c = (3, 0) + λ(2, 0) = 0.
@@ -862,7 +794,8 @@ struct SteepExponential {
   }
 };
 
-TEST(SolverTest, RepeatedSecondOrderCorrectionsFollowAStronglyCurvedConstraint) {
+TEST(SolverTest,
+     RepeatedSecondOrderCorrectionsFollowAStronglyCurvedConstraint) {
   // One correction cancels the constraint's second-order error along the
   // step and leaves the rest, which 1/μ = 10⁶ magnifies: the search cuts
   // most steps. A second one, from the error left at the corrected point,
@@ -892,35 +825,6 @@ TEST(SolverTest, RepeatedSecondOrderCorrectionsFollowAStronglyCurvedConstraint) 
 }
 
 // --- Poses with quaternion blocks and equality constraints -------------------
-
-// Relative-pose error between poses a and b (positions p, unit quaternions q
-// in Eigen order), in the style of Ceres's pose_graph_3d example: the
-// measured relative position and the angle error of the relative rotation.
-struct RelativePoseError {
-  RelativePoseError(const Eigen::Vector3d& p_ab, const Eigen::Quaterniond& q_ab)
-      : p_ab_measured(p_ab), q_ab_measured(q_ab) {}
-
-  template <typename T>
-  bool operator()(const T* p_a_ptr, const T* q_a_ptr, const T* p_b_ptr,
-                  const T* q_b_ptr, T* residuals) const {
-    Eigen::Map<const Eigen::Matrix<T, 3, 1>> p_a(p_a_ptr);
-    Eigen::Map<const Eigen::Quaternion<T>> q_a(q_a_ptr);
-    Eigen::Map<const Eigen::Matrix<T, 3, 1>> p_b(p_b_ptr);
-    Eigen::Map<const Eigen::Quaternion<T>> q_b(q_b_ptr);
-    const Eigen::Quaternion<T> q_a_inverse = q_a.conjugate();
-    const Eigen::Quaternion<T> q_ab = q_a_inverse * q_b;
-    const Eigen::Matrix<T, 3, 1> p_ab = q_a_inverse * (p_b - p_a);
-    const Eigen::Quaternion<T> delta_q =
-        q_ab_measured.template cast<T>() * q_ab.conjugate();
-    Eigen::Map<Eigen::Matrix<T, 6, 1>> r(residuals);
-    r.template head<3>() = p_ab - p_ab_measured.template cast<T>();
-    r.template tail<3>() = T(2.0) * delta_q.vec();
-    return true;
-  }
-
-  Eigen::Vector3d p_ab_measured;
-  Eigen::Quaterniond q_ab_measured;
-};
 
 constexpr double kPoseDistance = 1.5;
 
@@ -1137,13 +1041,12 @@ TEST(SolverTest, ResolveFromSolutionWithItsMultipliersStopsAtOnce) {
   Solve(TightOptions(), &hs71.problem, &first);
   ASSERT_EQ(first.termination_type, TerminationType::CONVERGENCE);
   // The Problem keeps the solution and its multipliers: solving again starts
-  // at a KKT point.
+  // at a point that passes the same convergence test, so no step is taken.
   Solver::Summary second;
   Solve(TightOptions(), &hs71.problem, &second);
   ASSERT_EQ(second.termination_type, TerminationType::CONVERGENCE)
       << second.FullReport();
-  EXPECT_LT(second.num_iterations, first.num_iterations);
-  EXPECT_LE(second.num_iterations, 2);
+  EXPECT_EQ(second.num_iterations, 0) << second.FullReport();
   EXPECT_NEAR(second.final_cost, kHs71OptimalCost, 1e-8);
 }
 
@@ -1373,7 +1276,20 @@ TEST(SolverTest, HardBoundsKeepEveryEvaluatedPointInTheBox) {
   EXPECT_NEAR(x[1], -3.0, 1e-8);
   EXPECT_LE(summary.dual_infeasibility, options.dual_tolerance);
   EXPECT_NEAR(problem.GetMultipliers(sum)[0], 0.0, 1e-10);
-  EXPECT_LE(summary.num_iterations, 5);
+
+  // The constraint, inactive from start to end, costs no iteration: the
+  // solve takes no more than with the bound alone.
+  double y[2] = {-1.0, 0.0};
+  Problem bound_only;
+  bound_only.objective()->AddResidualBlock(
+      new ceres::AutoDiffCostFunction<PullRight, 2, 2>(new PullRight), nullptr,
+      y);
+  bound_only.objective()->SetParameterUpperBound(y, 0, 0.0);
+  Solver::Summary bound_only_summary;
+  Solve(options, &bound_only, &bound_only_summary);
+  ASSERT_EQ(bound_only_summary.termination_type, TerminationType::CONVERGENCE)
+      << bound_only_summary.FullReport();
+  EXPECT_LE(summary.num_iterations, bound_only_summary.num_iterations);
 }
 
 // --- Termination outcomes ----------------------------------------------------
@@ -1473,7 +1389,7 @@ TEST(SolverTest, ContradictoryInequalitiesAreInfeasible) {
       << summary.FullReport();
   // The least violation ½(x + 1)₊² + ½(1 − x)₊² is at x = 0, violation 1.
   EXPECT_NEAR(summary.primal_infeasibility, 1.0, 1e-6);
-  EXPECT_FALSE(summary.message.empty());
+  EXPECT_THAT(summary.message, HasSubstr("not feasible"));
 }
 
 }  // namespace
