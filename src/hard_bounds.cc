@@ -39,6 +39,7 @@ void HardBounds::FillMultipliers(const Vector& x, const Vector& gradient,
 }
 
 void HardBounds::HoldAtBounds(const Vector& x, Vector* direction) const {
+  if (!enabled_) return;
   for (const Coordinate& k : box_.coordinates()) {
     if (PointsOut(k, x, (*direction)[k.tangent])) (*direction)[k.tangent] = 0.0;
   }
@@ -75,6 +76,9 @@ void HardBounds::ComputeBindingSet(const Vector& x,
 bool HardBounds::UpdateBindingSetFromStep(const Vector& x, const Vector& dx,
                                           const Vector* predicted) {
   const auto& coordinates = box_.coordinates();
+  // Before any ComputeBindingSet (or after set_binding), no coordinate has
+  // changed yet.
+  binding_changes_.resize(coordinates.size(), 0);
   std::vector<bool> is_binding(coordinates.size(), false);
   for (int index : binding_) is_binding[index] = true;
   std::vector<int> next;

@@ -56,7 +56,8 @@ class HardBounds {
            (x[k.ambient] >= k.upper && direction > 0.0);
   }
   // Zeroes the components of `direction` that leave the box: what the
-  // projection onto the box holds at small steps.
+  // projection onto the box holds at small steps (nothing when the bounds
+  // are not hard).
   void HoldAtBounds(const Vector& x, Vector* direction) const;
   // Zeroes the components of a gradient g along which a descent step −g
   // would leave the box.
