@@ -1,0 +1,229 @@
+// Tests of Termination: convergence by the KKT test and by the function
+// tolerance (only where it applies, only after a full step), the iteration
+// and time budgets, the callbacks' answers and what they are shown, and the
+// Summary it writes.
+
+#include "termination.h"
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+
+namespace proxnlp::internal {
+namespace {
+
+using ::testing::HasSubstr;
+
+double Now() {
+  return std::chrono::duration<double>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+// Records the rows it is shown and answers `answer`.
+class RecordingCallback : public IterationCallback {
+ public:
+  explicit RecordingCallback(CallbackReturnType answer) : answer_(answer) {}
+  CallbackReturnType operator()(const IterationSummary& summary) override {
+    rows.push_back(summary);
+    return answer_;
+  }
+  std::vector<IterationSummary> rows;
+
+ private:
+  const CallbackReturnType answer_;
+};
+
+IterateReport Report(int iteration, double cost, double violation, double dual,
+                     double complementarity, double step_size = 1.0) {
+  IterateReport report;
+  report.iteration = iteration;
+  report.outer_iteration = iteration / 2;
+  report.cost = cost;
+  report.merit = 2.0 * cost;
+  report.violation = violation;
+  report.kkt.dual = dual;
+  report.kkt.complementarity = complementarity;
+  report.mu = 1e-3;
+  report.step.step_size = step_size;
+  report.step.step_norm = 0.5;
+  report.step.regularization = 1e-8;
+  report.step.line_search_evaluations = 2;
+  return report;
+}
+
+TEST(Termination, ConvergedByTheKktTest) {
+  TerminationOptions options;
+  options.primal_tolerance = 1e-6;
+  options.dual_tolerance = 1e-5;
+  {
+    Termination termination(options, Now());
+    termination.Record(Report(0, 1.0, 1e-6, 1e-5, 1e-6));
+    EXPECT_TRUE(termination.Converged(1.0, false));
+    EXPECT_TRUE(termination.ended());
+    EXPECT_EQ(termination.type(), TerminationType::CONVERGENCE);
+    EXPECT_THAT(termination.message(), HasSubstr("Primal and dual"));
+  }
+  // Each of the three measures above its tolerance.
+  const IterateReport failing[] = {Report(0, 1.0, 2e-6, 1e-5, 1e-6),
+                                   Report(0, 1.0, 1e-6, 2e-5, 1e-6),
+                                   Report(0, 1.0, 1e-6, 1e-5, 2e-6)};
+  for (const IterateReport& report : failing) {
+    Termination termination(options, Now());
+    termination.Record(report);
+    EXPECT_FALSE(termination.Converged(1.0, false));
+    EXPECT_FALSE(termination.ended());
+  }
+}
+
+TEST(Termination, FunctionToleranceOnlyWhereItAppliesAfterAFullStep) {
+  TerminationOptions options;
+  options.function_tolerance = 1e-3;
+  // The KKT test fails throughout (dual 1); the scaled cost goes 10 →
+  // 10.005: |ΔF| = 5e-4 ≤ 1e-3 · 10.
+  auto converged = [&](bool applies, double step_size, double next_cost) {
+    Termination termination(options, Now());
+    termination.Record(Report(0, 10.0, 0.0, 1.0, 0.0));
+    EXPECT_FALSE(termination.Converged(10.0, applies));
+    termination.Record(Report(1, next_cost, 0.0, 1.0, 0.0, step_size));
+    const bool result = termination.Converged(next_cost, applies);
+    if (result) {
+      EXPECT_EQ(termination.type(), TerminationType::CONVERGENCE);
+      EXPECT_THAT(termination.message(), HasSubstr("Function tolerance"));
+    }
+    return result;
+  };
+  EXPECT_TRUE(converged(true, 1.0, 10.005));
+  EXPECT_FALSE(converged(false, 1.0, 10.005));  // augmented-Lagrangian rows
+  EXPECT_FALSE(converged(true, 0.5, 10.005));   // a cut step
+  EXPECT_FALSE(converged(true, 1.0, 10.02));    // too large a change
+  options.function_tolerance = 0.0;             // disabled
+  EXPECT_FALSE(converged(true, 1.0, 10.0));
+
+  // The change is measured from the last iterate, cut steps included.
+  options.function_tolerance = 1e-3;
+  Termination termination(options, Now());
+  termination.Record(Report(0, 10.0, 0.0, 1.0, 0.0));
+  EXPECT_FALSE(termination.Converged(10.0, true));
+  termination.Record(Report(1, 12.0, 0.0, 1.0, 0.0, 0.5));
+  EXPECT_FALSE(termination.Converged(12.0, true));
+  termination.Record(Report(2, 12.001, 0.0, 1.0, 0.0, 1.0));
+  EXPECT_TRUE(termination.Converged(12.001, true));
+}
+
+TEST(Termination, IterationAndTimeBudgets) {
+  TerminationOptions options;
+  options.max_num_iterations = 3;
+  Termination termination(options, Now());
+  termination.Record(Report(2, 1.0, 1.0, 1.0, 1.0));
+  EXPECT_FALSE(termination.StopRequested());
+  termination.Record(Report(3, 1.0, 1.0, 1.0, 1.0));
+  EXPECT_TRUE(termination.StopRequested());
+  EXPECT_EQ(termination.type(), TerminationType::NO_CONVERGENCE);
+  EXPECT_THAT(termination.message(), HasSubstr("iterations"));
+
+  options.max_num_iterations = 100;
+  options.max_solver_time_in_seconds = 10.0;
+  Termination late(options, Now() - 11.0);
+  late.Record(Report(1, 1.0, 1.0, 1.0, 1.0));
+  EXPECT_TRUE(late.StopRequested());
+  EXPECT_EQ(late.type(), TerminationType::NO_CONVERGENCE);
+  EXPECT_THAT(late.message(), HasSubstr("time"));
+}
+
+TEST(Termination, CallbacksAnswers) {
+  struct Case {
+    CallbackReturnType answer;
+    bool stops;
+    TerminationType type;
+  };
+  const Case cases[] = {
+      {ceres::SOLVER_CONTINUE, false, TerminationType::FAILURE},
+      {ceres::SOLVER_ABORT, true, TerminationType::USER_FAILURE},
+      {ceres::SOLVER_TERMINATE_SUCCESSFULLY, true,
+       TerminationType::USER_SUCCESS},
+  };
+  for (const Case& test : cases) {
+    RecordingCallback first(ceres::SOLVER_CONTINUE);
+    RecordingCallback second(test.answer);
+    TerminationOptions options;
+    options.callbacks = {&first, &second};
+    Termination termination(options, Now());
+    int before = 0;
+    termination.set_before_callbacks([&] { ++before; });
+    termination.Record(Report(4, 3.5, 1.0, 1.0, 1.0));
+    EXPECT_EQ(termination.StopRequested(), test.stops);
+    EXPECT_EQ(termination.ended(), test.stops);
+    if (test.stops) EXPECT_EQ(termination.type(), test.type);
+    EXPECT_EQ(before, 1);
+    ASSERT_EQ(first.rows.size(), 1u);
+    ASSERT_EQ(second.rows.size(), 1u);
+    EXPECT_EQ(second.rows[0].iteration, 4);
+    EXPECT_EQ(second.rows[0].cost, 3.5);
+  }
+}
+
+TEST(Termination, CallbacksSeeTheConvergedRow) {
+  RecordingCallback callback(ceres::SOLVER_ABORT);
+  TerminationOptions options;
+  options.callbacks = {&callback};
+  Termination termination(options, Now());
+  int before = 0;
+  termination.set_before_callbacks([&] { ++before; });
+  termination.Record(Report(0, 5.0, 1.0, 1.0, 1.0));
+  EXPECT_FALSE(termination.Converged(5.0, false));
+  EXPECT_TRUE(callback.rows.empty());
+  termination.Record(Report(1, 4.25, 0.0, 0.0, 0.0));
+  EXPECT_TRUE(termination.Converged(4.25, false));
+  ASSERT_EQ(callback.rows.size(), 1u);
+  EXPECT_EQ(callback.rows[0].iteration, 1);
+  EXPECT_EQ(callback.rows[0].cost, 4.25);
+  EXPECT_EQ(before, 1);
+  // Its answer has nothing left to stop.
+  EXPECT_EQ(termination.type(), TerminationType::CONVERGENCE);
+}
+
+TEST(Termination, WriteSummaryCopiesTheFinalRow) {
+  TerminationOptions options;
+  Termination termination(options, Now());
+  termination.Record(Report(0, 9.0, 1.0, 2.0, 3.0));
+  IterateReport last = Report(7, 1.25, 1e-3, 2e-3, 3e-3, 0.5);
+  last.mu = 1e-5;
+  const IterationSummary& row = termination.Record(last);
+  EXPECT_EQ(row.merit, 2.5);
+  EXPECT_EQ(row.step_norm, 0.5);
+  EXPECT_EQ(row.regularization, 1e-8);
+  EXPECT_EQ(row.line_search_evaluations, 2);
+  termination.End(TerminationType::FAILURE, "Something broke.");
+  LinearSolverStatistics linear;
+  linear.num_factorizations = 11;
+  linear.num_condensed_linear_solves = 4;
+  linear.num_full_kkt_linear_solves = 6;
+  linear.time_in_seconds = 0.125;
+  Solver::Summary summary;
+  termination.WriteSummary(20.0, 3, 17, linear, &summary);
+  EXPECT_EQ(summary.termination_type, TerminationType::FAILURE);
+  EXPECT_EQ(summary.message, "Something broke.");
+  EXPECT_EQ(summary.initial_cost, 20.0);
+  EXPECT_EQ(summary.final_cost, 1.25);
+  EXPECT_EQ(summary.primal_infeasibility, 1e-3);
+  EXPECT_EQ(summary.dual_infeasibility, 2e-3);
+  EXPECT_EQ(summary.complementarity, 3e-3);
+  EXPECT_EQ(summary.final_mu, 1e-5);
+  EXPECT_EQ(summary.num_iterations, 7);
+  ASSERT_EQ(summary.iterations.size(), 2u);
+  EXPECT_EQ(summary.iterations[1].step_size, 0.5);
+  EXPECT_EQ(summary.iterations[0].cost, 9.0);
+  EXPECT_EQ(summary.num_outer_iterations, 3);
+  EXPECT_EQ(summary.num_line_search_evaluations, 17);
+  EXPECT_EQ(summary.num_factorizations, 11);
+  EXPECT_EQ(summary.num_condensed_linear_solves, 4);
+  EXPECT_EQ(summary.num_full_kkt_linear_solves, 6);
+  EXPECT_EQ(summary.linear_solver_time_in_seconds, 0.125);
+}
+
+}  // namespace
+}  // namespace proxnlp::internal
