@@ -40,11 +40,30 @@ class BclOuterLoopTest : public ::testing::Test {
     test_.Build();
   }
   static VectorXd V(double value) { return VectorXd::Constant(1, value); }
+  // The defaults with μ₀ = 0.1 and the floors of η and ω.
+  static OuterLoopOptions Options(double primal_tolerance,
+                                  double scaled_dual_tolerance) {
+    OuterLoopOptions options;
+    options.mu_init = 0.1;
+    options.primal_tolerance = primal_tolerance;
+    options.scaled_dual_tolerance = scaled_dual_tolerance;
+    return options;
+  }
   static VectorXd X(double value) { return VectorXd::Constant(2, value); }
 
   double x_[2] = {0.0, 0.0};
   TestProblem test_;
 };
+
+// μ, η, ω and the subproblem's λ_e and x_e (all coordinates equal).
+void ExpectState(const BclOuterLoop& outer, double mu, double eta, double omega,
+                 double lambda_e, double x_e) {
+  EXPECT_DOUBLE_EQ(outer.mu(), mu);
+  EXPECT_DOUBLE_EQ(outer.eta(), eta);
+  EXPECT_DOUBLE_EQ(outer.omega(), omega);
+  EXPECT_EQ(outer.subproblem().lambda_e, VectorXd::Constant(1, lambda_e));
+  EXPECT_EQ(outer.subproblem().x_e, VectorXd::Constant(2, x_e));
+}
 
 TEST_F(BclOuterLoopTest, OutcomesAndWhatEachLeaves) {
   Build();
@@ -64,60 +83,40 @@ TEST_F(BclOuterLoopTest, OutcomesAndWhatEachLeaves) {
   const ConstraintProjector& projector = test_.projector();
   // η = eta_init μ^0.1, ω = omega_init μ.
   double eta = 0.01 * std::pow(0.1, 0.1);
-  EXPECT_DOUBLE_EQ(outer.mu(), 0.1);
-  EXPECT_DOUBLE_EQ(outer.eta(), eta);
-  EXPECT_DOUBLE_EQ(outer.omega(), 1.0);
+  ExpectState(outer, 0.1, eta, 1.0, 0.0, 0.0);
 
   // The equality's progress measure is |c|. 0.005 ≤ η: accepted; η and ω
   // tighten with the old μ, then μ shrinks by mu_success_factor.
   EXPECT_EQ(outer.Update(projector, V(0.005), V(-0.7), X(0.1)),
             Outcome::kAccepted);
   eta *= std::pow(0.1, 0.9);
-  EXPECT_DOUBLE_EQ(outer.mu(), 0.003);
-  EXPECT_DOUBLE_EQ(outer.eta(), eta);
-  EXPECT_DOUBLE_EQ(outer.omega(), 0.1);
-  EXPECT_EQ(outer.subproblem().lambda_e, V(-0.7));
-  EXPECT_EQ(outer.subproblem().x_e, X(0.1));
+  ExpectState(outer, 0.003, eta, 0.1, -0.7, 0.1);
 
   // 0.5 > η, and more than a quarter of the last 0.005: μ shrinks by
   // mu_update_factor, η and ω are reset for it, λ_e and x_e are kept.
   EXPECT_EQ(outer.Update(projector, V(0.5), V(-0.8), X(0.2)),
             Outcome::kPenaltyIncreased);
-  EXPECT_DOUBLE_EQ(outer.mu(), 3e-5);
   eta = 0.01 * std::pow(3e-5, 0.1);
-  EXPECT_DOUBLE_EQ(outer.eta(), eta);
-  EXPECT_DOUBLE_EQ(outer.omega(), 3e-4);
-  EXPECT_EQ(outer.subproblem().lambda_e, V(-0.7));
-  EXPECT_EQ(outer.subproblem().x_e, X(0.1));
+  ExpectState(outer, 3e-5, eta, 3e-4, -0.7, 0.1);
 
   // 0.1 > η ≈ 0.0035 but ≤ 0.25 × 0.5: the multipliers are updated, μ and
   // the tolerances kept.
   EXPECT_EQ(outer.Update(projector, V(0.1), V(-0.9), X(0.3)),
             Outcome::kMultipliersUpdated);
-  EXPECT_DOUBLE_EQ(outer.mu(), 3e-5);
-  EXPECT_DOUBLE_EQ(outer.eta(), eta);
-  EXPECT_DOUBLE_EQ(outer.omega(), 3e-4);
-  EXPECT_EQ(outer.subproblem().lambda_e, V(-0.9));
-  EXPECT_EQ(outer.subproblem().x_e, X(0.3));
+  ExpectState(outer, 3e-5, eta, 3e-4, -0.9, 0.3);
 
   // No fast progress again: μ = max(3e-7, mu_min) reaches the floor.
   EXPECT_FALSE(outer.at_mu_min());
   EXPECT_EQ(outer.Update(projector, V(0.09), V(-1.0), X(0.4)),
             Outcome::kPenaltyIncreased);
-  EXPECT_DOUBLE_EQ(outer.mu(), 1e-6);
   EXPECT_TRUE(outer.at_mu_min());
   eta = 0.01 * std::pow(1e-6, 0.1);
-  EXPECT_DOUBLE_EQ(outer.eta(), eta);
-  EXPECT_DOUBLE_EQ(outer.omega(), 1e-5);
+  ExpectState(outer, 1e-6, eta, 1e-5, -0.9, 0.3);
 
   // At the floor nothing changes.
   EXPECT_EQ(outer.Update(projector, V(0.08), V(-1.1), X(0.5)),
             Outcome::kAtPenaltyFloor);
-  EXPECT_DOUBLE_EQ(outer.mu(), 1e-6);
-  EXPECT_DOUBLE_EQ(outer.eta(), eta);
-  EXPECT_DOUBLE_EQ(outer.omega(), 1e-5);
-  EXPECT_EQ(outer.subproblem().lambda_e, V(-0.9));
-  EXPECT_EQ(outer.subproblem().x_e, X(0.3));
+  ExpectState(outer, 1e-6, eta, 1e-5, -0.9, 0.3);
 
   // A success there keeps μ at the floor.
   EXPECT_EQ(outer.Update(projector, V(0.001), V(-1.2), X(0.6)),
@@ -129,10 +128,7 @@ TEST_F(BclOuterLoopTest, OutcomesAndWhatEachLeaves) {
 
 TEST_F(BclOuterLoopTest, ToleranceFloors) {
   Build();
-  OuterLoopOptions options;
-  options.mu_init = 0.1;
-  options.primal_tolerance = 1e-3;
-  options.scaled_dual_tolerance = 1e-2;
+  OuterLoopOptions options = Options(1e-3, 1e-2);
   BclOuterLoop outer(options, V(0.0), X(0.0));
   ASSERT_EQ(outer.Update(test_.projector(), V(0.0), V(0.0), X(0.0)),
             Outcome::kAccepted);
@@ -164,11 +160,7 @@ TEST_F(BclOuterLoopTest, ProgressMeasuresComplementarityOfTheEstimate) {
 
 TEST_F(BclOuterLoopTest, MultiplierIterationConvergesToTheKnownMultiplier) {
   Build();
-  OuterLoopOptions options;
-  options.mu_init = 0.1;
-  options.primal_tolerance = 1e-14;
-  options.scaled_dual_tolerance = 1e-14;
-  BclOuterLoop outer(options, V(0.0), X(0.0));
+  BclOuterLoop outer(Options(1e-14, 1e-14), V(0.0), X(0.0));
   double error = 1.0;  // |λ_e − λ*| with λ_e = 0
   for (int k = 0; k < 4; ++k) {
     SCOPED_TRACE("outer iteration " + std::to_string(k));

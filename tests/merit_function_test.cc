@@ -6,6 +6,8 @@
 #include "merit_function.h"
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "ceres/autodiff_cost_function.h"
 #include "ceres/manifold.h"
@@ -45,6 +47,49 @@ struct TwoInequalities {
     return true;
   }
 };
+
+// ∇_x M (Gradient) against central differences along each tangent axis,
+// and ∇M · (dx, dλ) (DirectionalDerivative) along random directions, at the
+// iterate, to 1e-6 relative. Differences of step h, Richardson-corrected.
+void ExpectDerivativesMatchDifferences(TestProblem* test,
+                                       const Subproblem& subproblem,
+                                       const Iterate& iterate, double h) {
+  const VectorXd& x = iterate.x;
+  const VectorXd& lambda = iterate.lambda;
+  const int n = test->n();
+  const int m = test->m();
+  const MeritFunction& merit = test->merit();
+  // The analytic values first: evaluating a trial point overwrites the
+  // evaluator's values (not its derivatives).
+  const VectorXd gradient =
+      merit.Gradient(subproblem, iterate.shifted, lambda, x);
+  std::vector<VectorXd> dxs, dlambdas;
+  std::vector<double> slopes;
+  for (uint64_t seed = 1; seed <= 5; ++seed) {
+    dxs.push_back(RandomVector(n, seed));
+    dlambdas.push_back(RandomVector(m, 100 + seed));
+    slopes.push_back(merit.DirectionalDerivative(
+        subproblem, iterate.shifted, lambda, x, dxs.back(), dlambdas.back()));
+  }
+  auto slope_along = [&](const VectorXd& dx, const VectorXd& dlambda) {
+    return Derivative(
+        [&](double t) {
+          return test->Merit(subproblem, test->Plus(x, t * dx),
+                             lambda + t * dlambda);
+        },
+        h);
+  };
+  VectorXd numeric(n);
+  for (int i = 0; i < n; ++i) {
+    numeric[i] = slope_along(VectorXd::Unit(n, i), VectorXd::Zero(m));
+  }
+  EXPECT_TRUE(Near(gradient, numeric, 1e-6)) << gradient.transpose();
+  for (size_t k = 0; k < dxs.size(); ++k) {
+    const double fd = slope_along(dxs[k], dlambdas[k]);
+    EXPECT_NEAR(slopes[k], fd, 1e-6 * std::max(1.0, std::abs(fd)))
+        << "direction " << k;
+  }
+}
 
 // Row by row at x = (0.5, 0.2, 0.8), μ = 0.05 and the λ_e below, the
 // shifted constraints s = c + μλ_e are: the equality −0.535, the
@@ -104,40 +149,9 @@ TEST_F(EuclideanMeritTest, ShiftGivesTheNormalComponentOverMuAndTheActiveSet) {
             std::vector<bool>({true, true, false, true, false}));
 }
 
-TEST_F(EuclideanMeritTest, DirectionalDerivativeMatchesCentralDifferences) {
-  const VectorXd x = test_.State();
-  const Iterate iterate = test_.At(subproblem_, x, lambda());
-  for (uint64_t seed = 1; seed <= 5; ++seed) {
-    SCOPED_TRACE("seed " + std::to_string(seed));
-    const VectorXd dx = RandomVector(3, seed);
-    const VectorXd dlambda = RandomVector(5, 100 + seed);
-    const double analytic = test_.merit().DirectionalDerivative(
-        subproblem_, iterate.shifted, iterate.lambda, x, dx, dlambda);
-    const double numeric = Derivative(
-        [&](double t) {
-          return test_.Merit(subproblem_, test_.Plus(x, t * dx),
-                             lambda() + t * dlambda);
-        },
-        1e-3);
-    EXPECT_NEAR(analytic, numeric, 1e-6 * std::max(1.0, std::abs(numeric)));
-  }
-}
-
-TEST_F(EuclideanMeritTest, GradientMatchesCentralDifferencesInX) {
-  const VectorXd x = test_.State();
-  const Iterate iterate = test_.At(subproblem_, x, lambda());
-  const VectorXd gradient = test_.merit().Gradient(subproblem_, iterate.shifted,
-                                                   iterate.lambda, iterate.x);
-  VectorXd numeric(3);
-  for (int i = 0; i < 3; ++i) {
-    const VectorXd e = VectorXd::Unit(3, i);
-    numeric[i] = Derivative(
-        [&](double t) {
-          return test_.Merit(subproblem_, test_.Plus(x, t * e), lambda());
-        },
-        1e-3);
-  }
-  EXPECT_TRUE(Near(gradient, numeric, 1e-6)) << gradient.transpose();
+TEST_F(EuclideanMeritTest, DerivativesMatchCentralDifferences) {
+  const Iterate iterate = test_.At(subproblem_, test_.State(), lambda());
+  ExpectDerivativesMatchDifferences(&test_, subproblem_, iterate, 1e-3);
 }
 
 TEST(MeritFunction, ProjectedSlopeHoldsTheCoordinatesTheStepPushesOut) {
@@ -272,32 +286,7 @@ TEST(MeritFunction, DerivativesWithAPenaltyAndACone) {
   EXPECT_NEAR(test.merit().Value(subproblem, cost, c, lambda, state), expected,
               1e-14);
 
-  const VectorXd gradient =
-      test.merit().Gradient(subproblem, iterate.shifted, lambda, state);
-  VectorXd numeric(2);
-  for (int i = 0; i < 2; ++i) {
-    const VectorXd e = VectorXd::Unit(2, i);
-    numeric[i] = Derivative(
-        [&](double t) {
-          return test.Merit(subproblem, test.Plus(state, t * e), lambda);
-        },
-        1e-4);
-  }
-  EXPECT_TRUE(Near(gradient, numeric, 1e-6)) << gradient.transpose();
-  for (uint64_t seed = 1; seed <= 3; ++seed) {
-    const VectorXd dx = RandomVector(2, seed);
-    const VectorXd dlambda = RandomVector(5, 70 + seed);
-    const double analytic = test.merit().DirectionalDerivative(
-        subproblem, iterate.shifted, lambda, state, dx, dlambda);
-    const double fd = Derivative(
-        [&](double t) {
-          return test.Merit(subproblem, test.Plus(state, t * dx),
-                            lambda + t * dlambda);
-        },
-        1e-4);
-    EXPECT_NEAR(analytic, fd, 1e-6 * std::max(1.0, std::abs(fd)))
-        << "seed " << seed;
-  }
+  ExpectDerivativesMatchDifferences(&test, subproblem, iterate, 1e-4);
 }
 
 // --- A quaternion with the proximal term -------------------------------------
@@ -333,21 +322,14 @@ struct AxisConstraints {
     return true;
   }
 };
-struct AxisEquality {
+// One of them, as its own block.
+template <int kRow>
+struct AxisConstraint {
   template <typename T>
   bool operator()(const T* q, const T* p, T* c) const {
     T both[2];
     AxisConstraints()(q, p, both);
-    c[0] = both[0];
-    return true;
-  }
-};
-struct AxisInequality {
-  template <typename T>
-  bool operator()(const T* q, const T* p, T* c) const {
-    T both[2];
-    AxisConstraints()(q, p, both);
-    c[0] = both[1];
+    c[0] = both[kRow];
     return true;
   }
 };
@@ -364,9 +346,11 @@ TEST(MeritFunction, DerivativesOnAQuaternionWithTheProximalTerm) {
       nullptr, q, p);
   test.ceres_problem().SetManifold(q, new ceres::EigenQuaternionManifold);
   test.problem().AddEqualityConstraintBlock(
-      new AutoDiffFunction<AxisEquality, 1, 4, 2>(new AxisEquality), q, p);
+      new AutoDiffFunction<AxisConstraint<0>, 1, 4, 2>(new AxisConstraint<0>),
+      q, p);
   test.problem().AddInequalityConstraintBlock(
-      new AutoDiffFunction<AxisInequality, 1, 4, 2>(new AxisInequality), q, p);
+      new AutoDiffFunction<AxisConstraint<1>, 1, 4, 2>(new AxisConstraint<1>),
+      q, p);
   test.Build(/*hard_bounds=*/false, /*rho=*/0.7);
   ASSERT_EQ(test.n(), 5);
   const VectorXd x = test.State();
@@ -380,33 +364,7 @@ TEST(MeritFunction, DerivativesOnAQuaternionWithTheProximalTerm) {
   // s = (R e_z)_y + p₀ + μλ_e ≈ 0.26 > 0: the inequality is active too.
   ASSERT_EQ(iterate.shifted.active, std::vector<bool>({true, true}));
 
-  const VectorXd gradient =
-      test.merit().Gradient(subproblem, iterate.shifted, lambda, x);
-  VectorXd numeric(5);
-  for (int i = 0; i < 5; ++i) {
-    const VectorXd e = VectorXd::Unit(5, i);
-    numeric[i] = Derivative(
-        [&](double t) {
-          return test.Merit(subproblem, test.Plus(x, t * e), lambda);
-        },
-        1e-3);
-  }
-  EXPECT_TRUE(Near(gradient, numeric, 1e-6)) << gradient.transpose();
-
-  for (uint64_t seed = 1; seed <= 3; ++seed) {
-    const VectorXd dx = RandomVector(5, seed);
-    const VectorXd dlambda = RandomVector(2, 50 + seed);
-    const double analytic = test.merit().DirectionalDerivative(
-        subproblem, iterate.shifted, lambda, x, dx, dlambda);
-    const double fd = Derivative(
-        [&](double t) {
-          return test.Merit(subproblem, test.Plus(x, t * dx),
-                            lambda + t * dlambda);
-        },
-        1e-3);
-    EXPECT_NEAR(analytic, fd, 1e-6 * std::max(1.0, std::abs(fd)))
-        << "seed " << seed;
-  }
+  ExpectDerivativesMatchDifferences(&test, subproblem, iterate, 1e-3);
 }
 
 }  // namespace

@@ -157,7 +157,9 @@ TEST(Termination, CallbacksAnswers) {
     termination.Record(Report(4, 3.5, 1.0, 1.0, 1.0));
     EXPECT_EQ(termination.StopRequested(), test.stops);
     EXPECT_EQ(termination.ended(), test.stops);
-    if (test.stops) EXPECT_EQ(termination.type(), test.type);
+    if (test.stops) {
+      EXPECT_EQ(termination.type(), test.type);
+    }
     EXPECT_EQ(before, 1);
     ASSERT_EQ(first.rows.size(), 1u);
     ASSERT_EQ(second.rows.size(), 1u);
