@@ -96,7 +96,9 @@ DEFINE_bool(warm_start, false,
 // Defaults are the library's.
 DEFINE_double(dual_tolerance, 1e-6,
               "Converged when the Lagrangian gradient is at most this.");
-DEFINE_double(mu_min, 1e-9, "Smallest penalty parameter mu.");
+DEFINE_double(
+    mu_min, 1e-9,
+    "Smallest penalty parameter mu (Solver::Options::expert.mu_min).");
 
 namespace {
 
@@ -662,7 +664,7 @@ int main(int argc, char** argv) {
   options.num_threads = FLAGS_num_threads;
   options.minimizer_progress_to_stdout = FLAGS_minimizer_progress;
   options.dual_tolerance = FLAGS_dual_tolerance;
-  options.mu_min = FLAGS_mu_min;
+  options.expert.mu_min = FLAGS_mu_min;
   // [options]
 
   // [manifold]

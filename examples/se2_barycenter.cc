@@ -228,6 +228,11 @@ Outcome SolveBarycenter(proxnlp::HessianApproximation hessian, bool disc) {
   options.hessian_approximation = hessian;
   options.primal_tolerance = FLAGS_tolerance;
   options.dual_tolerance = FLAGS_tolerance;
+  // The two Hessians are compared at solutions of the same accuracy: only
+  // the KKT test ends these solves, not Ceres's function and parameter
+  // tolerances.
+  options.function_tolerance = 0.0;
+  options.parameter_tolerance = 0.0;
   options.minimizer_progress_to_stdout = FLAGS_progress;
   proxnlp::Solve(options, &problem, &outcome.summary);
   // [solve]

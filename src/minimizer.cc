@@ -226,6 +226,7 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
     report.violation = user_violation;
     report.kkt = certificate.residuals;
     report.mu = subproblem.mu;
+    report.x_norm = InfNorm(iterate_.x);
     report.step = step;
     termination_.Record(report);
     result->x = iterate_.x;

@@ -61,6 +61,7 @@ struct TerminationOptions {
   double primal_tolerance = 1e-6;
   double dual_tolerance = 1e-6;
   double function_tolerance = 0.0;
+  double parameter_tolerance = 0.0;
   bool progress_to_stdout = false;
   std::vector<IterationCallback*> callbacks;
 };

@@ -59,7 +59,7 @@ MinimizerOptions TranslateMinimizerOptions(const Solver::Options& options,
 
   OuterLoopOptions& outer = out.outer_loop;
   outer.mu_init = options.mu_init;
-  outer.mu_min = options.mu_min;
+  outer.mu_min = expert.mu_min;
   outer.mu_update_factor = expert.mu_update_factor;
   outer.mu_success_factor = expert.mu_success_factor;
   outer.mu_keep_progress_ratio = expert.mu_keep_progress_ratio;
@@ -96,11 +96,12 @@ MinimizerOptions TranslateMinimizerOptions(const Solver::Options& options,
   termination.primal_tolerance = options.primal_tolerance;
   termination.dual_tolerance = options.dual_tolerance;
   termination.function_tolerance = options.function_tolerance;
+  termination.parameter_tolerance = options.parameter_tolerance;
   termination.progress_to_stdout = options.minimizer_progress_to_stdout;
   termination.callbacks = options.callbacks;
 
   out.infeasibility.primal_tolerance = options.primal_tolerance;
-  out.infeasibility.mu_min = options.mu_min;
+  out.infeasibility.mu_min = expert.mu_min;
   out.rho = options.rho;
   out.hard_parameter_bounds = options.hard_parameter_bounds;
   out.quasi_newton =

@@ -115,6 +115,8 @@ bool Solver::Options::IsValid(std::string* error) const {
   check.Positive("dual_tolerance", dual_tolerance);
   check.NonNegative("function_tolerance", function_tolerance);
   check.Finite("function_tolerance", function_tolerance);
+  check.NonNegative("parameter_tolerance", parameter_tolerance);
+  check.Finite("parameter_tolerance", parameter_tolerance);
 
   // Newton step.
   check.Require(IsKnown(hessian_approximation),
@@ -137,9 +139,9 @@ bool Solver::Options::IsValid(std::string* error) const {
   check.AtLeast("num_threads", num_threads, 1);
 
   // Augmented Lagrangian.
-  check.Positive("mu_min", mu_min);
   check.Finite("mu_init", mu_init);
-  check.AtLeastField("mu_init", mu_init, "mu_min", mu_min);
+  check.Positive("expert.mu_min", expert.mu_min);
+  check.AtLeastField("mu_init", mu_init, "expert.mu_min", expert.mu_min);
   check.NonNegative("rho", rho);
   check.Finite("rho", rho);
 

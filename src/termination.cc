@@ -1,5 +1,6 @@
 #include "termination.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -38,6 +39,12 @@ const IterationSummary& Termination::Record(const IterateReport& report) {
   row.cumulative_time_in_seconds = now - start_time_;
   previous_iteration_end_ = now;
   last_complementarity_ = report.kkt.complementarity;
+  last_x_norm_ = report.x_norm;
+  const bool rounding_step =
+      row.iteration > 0 &&
+      row.step_norm <= kRoundingStepRatio * std::max(1.0, report.x_norm);
+  rounding_level_iterations_ =
+      rounding_step ? rounding_level_iterations_ + 1 : 0;
   iterations_.push_back(row);
 
   if (options_.progress_to_stdout) {
@@ -55,28 +62,64 @@ const IterationSummary& Termination::Record(const IterateReport& report) {
   return iterations_.back();
 }
 
-bool Termination::Converged(double scaled_cost,
-                            bool function_tolerance_applies) {
+namespace {
+
+std::string Format(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.2e", value);
+  return buffer;
+}
+
+}  // namespace
+
+std::string Termination::ResidualsText() const {
   const IterationSummary& row = iterations_.back();
+  return "primal " + Format(row.primal_infeasibility) + ", dual " +
+         Format(row.dual_infeasibility) + ", complementarity " +
+         Format(last_complementarity_) + " (tolerances " +
+         Format(options_.primal_tolerance) + ", " +
+         Format(options_.dual_tolerance) + ")";
+}
+
+bool Termination::Converged(double scaled_cost, bool ceres_tests_apply) {
+  const IterationSummary& row = iterations_.back();
+  const double primal = options_.primal_tolerance;
+  const double dual = options_.dual_tolerance;
+  auto within = [&](double factor) {
+    return row.primal_infeasibility <= factor * primal &&
+           last_complementarity_ <= factor * primal &&
+           row.dual_infeasibility <= factor * dual;
+  };
+  // Ceres's tests count only full steps, since a step the line search cut
+  // short changes the cost and x little for another reason.
+  const bool full_step = row.iteration > 0 && row.step_size == 1.0;
+  const double change = std::abs(previous_scaled_cost_ - scaled_cost);
+  const double previous = previous_scaled_cost_;
+  previous_scaled_cost_ = scaled_cost;
   std::string message;
-  if (row.primal_infeasibility <= options_.primal_tolerance &&
-      last_complementarity_ <= options_.primal_tolerance &&
-      row.dual_infeasibility <= options_.dual_tolerance) {
+  if (within(1.0)) {
     message = "Primal and dual infeasibility below tolerance.";
-  } else {
-    // Only full steps count, since a step the line search cut short changes
-    // the cost little for another reason.
-    const double change = std::abs(previous_scaled_cost_ - scaled_cost);
-    const double previous = previous_scaled_cost_;
-    previous_scaled_cost_ = scaled_cost;
-    if (!(function_tolerance_applies && options_.function_tolerance > 0.0 &&
-          row.iteration > 0 && row.step_size == 1.0 &&
-          change <= options_.function_tolerance * std::abs(previous))) {
-      return false;
-    }
+  } else if (ceres_tests_apply && full_step &&
+             options_.function_tolerance > 0.0 &&
+             change <= options_.function_tolerance * std::abs(previous)) {
     const double relative = previous == 0.0 ? 0.0 : change / std::abs(previous);
     message = "Function tolerance reached: |cost change| / |cost| = " +
-              std::to_string(relative) + " <= function_tolerance.";
+              Format(relative) + " <= function_tolerance.";
+  } else if (ceres_tests_apply && full_step &&
+             options_.parameter_tolerance > 0.0 &&
+             row.step_norm <= (last_x_norm_ + options_.parameter_tolerance) *
+                                  options_.parameter_tolerance) {
+    message = "Parameter tolerance reached: |step| = " + Format(row.step_norm) +
+              " <= (|x| + parameter_tolerance) * parameter_tolerance.";
+  } else if (rounding_level_iterations_ >= kRoundingLevelIterations &&
+             within(kNearToleranceFactor)) {
+    message = "Converged at the rounding level: the last " +
+              std::to_string(rounding_level_iterations_) +
+              " steps did not move x beyond rounding, with KKT residuals "
+              "near tolerance: " +
+              ResidualsText() + ".";
+  } else {
+    return false;
   }
   End(TerminationType::CONVERGENCE, message);
   if (before_callbacks_ && !options_.callbacks.empty()) before_callbacks_();
@@ -107,6 +150,14 @@ bool Termination::StopRequested() {
   }
   if (row.cumulative_time_in_seconds >= options_.max_solver_time_in_seconds) {
     End(TerminationType::NO_CONVERGENCE, "Maximum solver time reached.");
+    return true;
+  }
+  if (rounding_level_iterations_ >= kRoundingLevelIterations) {
+    End(TerminationType::NO_CONVERGENCE,
+        "No progress: the last " + std::to_string(rounding_level_iterations_) +
+            " steps did not move x beyond rounding, away from the "
+            "tolerances: " +
+            ResidualsText() + ".");
     return true;
   }
   return false;

@@ -29,7 +29,8 @@ struct IterateReport {
   double violation = 0.0;
   KktResiduals kkt;
   double mu = 0.0;
-  StepInfo step;  // the step that led here
+  double x_norm = 0.0;  // ‖x‖∞
+  StepInfo step;        // the step that led here
 };
 
 class Termination {
@@ -46,16 +47,30 @@ class Termination {
   const IterationSummary& Record(const IterateReport& report);
 
   // True, after ending with CONVERGENCE, when the last recorded iterate
-  // meets the tolerances, or, where `function_tolerance_applies` (no
+  // meets the tolerances; or, where `ceres_tests_apply` (no
   // augmented-Lagrangian row: the cost is the merit), when the full step
   // that led to it changed the (scaled) cost by at most function_tolerance
-  // of it, as ceres::Solve decides. The callbacks see the converged iterate
-  // too; there is nothing left for their answer to stop.
-  bool Converged(double scaled_cost, bool function_tolerance_applies);
+  // of it or x by at most (‖x‖∞ + parameter_tolerance) parameter_tolerance,
+  // as ceres::Solve decides; or when the steps have stopped moving x beyond
+  // rounding for kRoundingLevelIterations iterations and the KKT residuals
+  // are within kNearToleranceFactor of the tolerances. The callbacks see
+  // the converged iterate too; there is nothing left for their answer to
+  // stop.
+  bool Converged(double scaled_cost, bool ceres_tests_apply);
 
-  // True, after ending, when a callback asks to stop or the iteration or
-  // time budget is spent.
+  // True, after ending, when a callback asks to stop, the iteration or time
+  // budget is spent, or the steps have stopped moving x beyond rounding for
+  // kRoundingLevelIterations iterations away from the tolerances
+  // (NO_CONVERGENCE: no progress is left to make).
   bool StopRequested();
+
+  // Steps of at most this × max(1, ‖x‖∞) do not move x beyond rounding.
+  static constexpr double kRoundingStepRatio = 1e3 * 2.220446049250313e-16;
+  // Consecutive such steps after which the solve ends.
+  static constexpr int kRoundingLevelIterations = 5;
+  // At the rounding level, KKT residuals within this factor of the
+  // tolerances count as converged.
+  static constexpr double kNearToleranceFactor = 100.0;
 
   // Ends the solve with `type` (FAILURE, INFEASIBLE) and `message`.
   void End(TerminationType type, const std::string& message);
@@ -75,6 +90,9 @@ class Termination {
                     Solver::Summary* summary) const;
 
  private:
+  // The last row's KKT residuals and the tolerances, for messages.
+  std::string ResidualsText() const;
+
   const TerminationOptions options_;
   const double start_time_;
   std::function<void()> before_callbacks_;
@@ -82,6 +100,9 @@ class Termination {
   double last_complementarity_ = -1.0;
   double previous_iteration_end_;
   double previous_scaled_cost_ = 0.0;
+  // Consecutive iterates reached by a step at the rounding level.
+  int rounding_level_iterations_ = 0;
+  double last_x_norm_ = 0.0;
   bool ended_ = false;
   TerminationType type_ = TerminationType::FAILURE;
   std::string message_;

@@ -315,9 +315,10 @@ INSTANTIATE_TEST_SUITE_P(Periods, EveryKthEvaluationFails,
                          ::testing::Values(5, 7, 11));
 
 // Most evaluations failing (k = 2: two in three fail; k = 3: three in five)
-// slows the solve down to the iteration limit, but it still ends with a
-// usable iterate and a message, never with a crash, a non-finite iterate or
-// a wrong CONVERGENCE.
+// leaves steps that do not move x, and the solve ends NO_CONVERGENCE once
+// they persist (or CONVERGENCE, if it gets there), with a usable iterate
+// and a message, never with a crash, a non-finite iterate or a wrong
+// CONVERGENCE.
 TEST(FaultInjection, MostEvaluationsFailingEndsCleanly) {
   for (int k : {2, 3}) {
     FlakyHs71 flaky(k);
@@ -337,7 +338,7 @@ TEST(FaultInjection, MostEvaluationsFailingEndsCleanly) {
     if (summary.termination_type == TerminationType::CONVERGENCE) {
       EXPECT_NEAR(summary.final_cost, kHs71OptimalCost, 1e-8);
     }
-    EXPECT_GT(flaky.num_failures(), 100);
+    EXPECT_GT(flaky.num_failures(), 0);
     ExpectEveryRowFinite(recorder);
   }
 }

@@ -216,7 +216,7 @@ TEST_P(DisjointDiscs, AreInfeasibleAtEveryObjectiveScale) {
   problem.AddInequalityConstraintBlock(
       new AutoDiffFunction<Disc, 1, 2>(new Disc(3.0)), x);
   Solver::Options options;
-  options.mu_min = GetParam().mu_min;
+  options.expert.mu_min = GetParam().mu_min;
   Solver::Summary summary;
   Solve(options, &problem, &summary);
   ExpectInfeasible(summary, 1.25, 1e-4);

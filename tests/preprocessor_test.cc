@@ -142,7 +142,7 @@ TEST(TranslateMinimizerOptions, EveryFieldLandsInItsPlace) {
   o.hessian_approximation = HessianApproximation::BFGS;
   o.hard_parameter_bounds = false;
   o.mu_init = 0.5;
-  o.mu_min = 1e-7;
+  o.expert.mu_min = 1e-7;
   o.rho = 0.125;
   o.line_search_sufficient_function_decrease = 0.01;
   o.max_line_search_step_contraction = 0.05;

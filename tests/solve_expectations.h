@@ -36,7 +36,8 @@ inline ::testing::Matcher<const std::string&> SaysWhy(TerminationType type) {
     case TerminationType::CONVERGENCE:
       return HasSubstr("tolerance");
     case TerminationType::NO_CONVERGENCE:
-      return HasSubstr("Maximum");
+      // A budget spent, or steps that no longer move x.
+      return ::testing::AnyOf(HasSubstr("Maximum"), HasSubstr("No progress"));
     case TerminationType::INFEASIBLE:
       return HasSubstr("not feasible");
     case TerminationType::USER_SUCCESS:

@@ -40,7 +40,7 @@ TEST(SolverOptions, BoundaryValuesThatAreAllowed) {
   options.expert.max_dense_kkt_size = 0;
   options.expert.max_num_refinement_steps = 0;
   options.rho = 0.0;
-  options.mu_init = options.mu_min;
+  options.mu_init = options.expert.mu_min;
   options.expert.max_regularization = options.expert.min_regularization;
   options.max_line_search_step_contraction = 0.3;
   options.min_line_search_step_contraction = 0.3;
@@ -108,10 +108,10 @@ std::vector<BrokenRule> BrokenRules() {
       {"max_num_refinement_steps",
        [](O* o) { o->expert.max_num_refinement_steps = -1; },
        p + "expert.max_num_refinement_steps = -1 must be non-negative."},
-      {"mu_min", [](O* o) { o->mu_min = -1.0; },
-       p + "mu_min = -1 must be positive."},
+      {"mu_min", [](O* o) { o->expert.mu_min = -1.0; },
+       p + "expert.mu_min = -1 must be positive."},
       {"mu_init below mu_min", [](O* o) { o->mu_init = 1e-10; },
-       p + "mu_init = 1e-10 must be at least Solver::Options::mu_min = "
+       p + "mu_init = 1e-10 must be at least Solver::Options::expert.mu_min = "
            "1e-09."},
       {"mu_init infinite", [](O* o) { o->mu_init = kInf; },
        p + "mu_init = inf must be finite."},
@@ -119,6 +119,9 @@ std::vector<BrokenRule> BrokenRules() {
        p + "expert.mu_update_factor = 1 must be in the open interval (0, 1)."},
       {"mu_update_factor zero", [](O* o) { o->expert.mu_update_factor = 0.0; },
        p + "expert.mu_update_factor = 0 must be in the open interval (0, 1)."},
+      {"parameter_tolerance negative",
+       [](O* o) { o->parameter_tolerance = -1e-8; },
+       p + "parameter_tolerance = -1e-08 must be non-negative."},
       {"function_tolerance negative",
        [](O* o) { o->function_tolerance = -1.0; },
        p + "function_tolerance = -1 must be non-negative."},
@@ -226,7 +229,7 @@ TEST(SolverOptions, EachBrokenRuleIsNamed) {
 TEST(SolverOptions, ReportsTheFirstBrokenRule) {
   Solver::Options options;
   options.num_threads = 0;
-  options.mu_min = -1.0;
+  options.expert.mu_min = -1.0;
   std::string error;
   EXPECT_FALSE(options.IsValid(&error));
   EXPECT_THAT(error, HasSubstr("num_threads"));

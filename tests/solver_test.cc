@@ -54,6 +54,9 @@ Solver::Options TightOptions() {
   Solver::Options options;
   options.primal_tolerance = kTolerance;
   options.dual_tolerance = kTolerance;
+  // Only the KKT test ends a tight solve.
+  options.function_tolerance = 0.0;
+  options.parameter_tolerance = 0.0;
   return options;
 }
 

@@ -227,5 +227,82 @@ TEST(Termination, WriteSummaryCopiesTheFinalRow) {
   EXPECT_EQ(summary.linear_solver_time_in_seconds, 0.125);
 }
 
+// Ceres's parameter tolerance: only where the Ceres tests apply, only after
+// a full step, and only for a step below (|x| + tol) tol.
+TEST(Termination, ParameterToleranceLikeCeres) {
+  TerminationOptions options;
+  options.primal_tolerance = 1e-12;
+  options.dual_tolerance = 1e-12;
+  options.parameter_tolerance = 1e-8;
+  auto ends = [&](double step_norm, double step_size, bool apply) {
+    Termination termination(options, Now());
+    termination.Record(Report(0, 2.0, 0.0, 1.0, 0.0));
+    EXPECT_FALSE(termination.Converged(2.0, apply));
+    IterateReport report = Report(1, 1.0, 0.0, 1e-3, 0.0, step_size);
+    report.x_norm = 10.0;
+    report.step.step_norm = step_norm;
+    termination.Record(report);
+    const bool converged = termination.Converged(1.0, apply);
+    if (converged) {
+      EXPECT_THAT(termination.message(), HasSubstr("Parameter tolerance"));
+    }
+    return converged;
+  };
+  // (10 + 1e-8) 1e-8 ≈ 1.0000000001e-7.
+  EXPECT_TRUE(ends(1e-7, 1.0, true));
+  EXPECT_FALSE(ends(2e-7, 1.0, true));
+  EXPECT_FALSE(ends(1e-7, 0.5, true));   // a cut step
+  EXPECT_FALSE(ends(1e-7, 1.0, false));  // augmented-Lagrangian rows
+}
+
+// Steps that no longer move x: CONVERGENCE after kRoundingLevelIterations of
+// them when the KKT residuals are near tolerance, NO_CONVERGENCE ("No
+// progress") when they are not; one step that moves x starts the count
+// again.
+TEST(Termination, StopsAtTheRoundingLevel) {
+  TerminationOptions options;
+  options.primal_tolerance = 1e-9;
+  options.dual_tolerance = 1e-9;
+  const int n = Termination::kRoundingLevelIterations;
+  auto run = [&](double dual, int moving_step_at, int* ended_at) {
+    Termination termination(options, Now());
+    *ended_at = -1;
+    for (int k = 0; k <= 3 * n; ++k) {
+      IterateReport report = Report(k, 1.0, 0.0, dual, 0.0);
+      report.x_norm = 100.0;
+      report.step.step_norm = k == moving_step_at ? 1e-3 : 1e-14;
+      termination.Record(report);
+      if (termination.Converged(1.0, false) || termination.StopRequested()) {
+        *ended_at = k;
+        return termination.type();
+      }
+    }
+    return TerminationType::FAILURE;
+  };
+  int ended_at = 0;
+  // Dual 1.2e-9 against 1e-9: near tolerance.
+  EXPECT_EQ(run(1.2e-9, -1, &ended_at), TerminationType::CONVERGENCE);
+  EXPECT_EQ(ended_at, n);
+  // A step that moves x at iteration 2 restarts the count.
+  EXPECT_EQ(run(1.2e-9, 2, &ended_at), TerminationType::CONVERGENCE);
+  EXPECT_EQ(ended_at, n + 2);
+  // Far from tolerance: no progress.
+  EXPECT_EQ(run(1e-3, -1, &ended_at), TerminationType::NO_CONVERGENCE);
+  EXPECT_EQ(ended_at, n);
+  {
+    Termination termination(options, Now());
+    for (int k = 0; k <= n; ++k) {
+      IterateReport report = Report(k, 1.0, 0.0, 1e-3, 0.0);
+      report.x_norm = 100.0;
+      report.step.step_norm = 1e-14;
+      termination.Record(report);
+      termination.Converged(1.0, false);
+    }
+    termination.StopRequested();
+    EXPECT_THAT(termination.message(), HasSubstr("No progress"));
+    EXPECT_THAT(termination.message(), HasSubstr("dual 1.00e-03"));
+  }
+}
+
 }  // namespace
 }  // namespace proxnlp::internal

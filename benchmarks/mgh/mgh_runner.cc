@@ -118,6 +118,9 @@ Row SolveBoth() {
     options.primal_tolerance = 1e-10;
     options.dual_tolerance = 1e-10;
     options.max_num_iterations = 1000;
+    // As tight as Ceres's 1e-18 above: only the KKT test ends a solve.
+    options.function_tolerance = 0.0;
+    options.parameter_tolerance = 0.0;
     proxnlp::Solver::Summary summary;
     proxnlp::Solve(options, &problem, &summary);
     Outcome& o = hessian == proxnlp::HessianApproximation::EXACT

@@ -97,6 +97,9 @@ struct Solver {
 
       // --- Augmented Lagrangian (BCL outer loop) ----------------------------
 
+      /// Smallest μ. Only at this floor can an outer failure end in
+      /// INFEASIBLE.
+      double mu_min = 1e-9;
       /// μ ← max(μ · mu_update_factor, mu_min) when the constraints did not
       /// improve enough in an outer iteration.
       double mu_update_factor = 0.01;
@@ -158,15 +161,23 @@ struct Solver {
     /// space) is at most this, and the primal quantities are at most
     /// primal_tolerance.
     double dual_tolerance = 1e-6;
-    /// Ceres's function tolerance, for problems without constraint blocks
-    /// (parameter bounds allowed when hard_parameter_bounds is on):
-    /// converged when a full Newton step changes the cost by at most this
-    /// fraction of it, |ΔF| ≤ function_tolerance · |F|, as ceres::Solve
-    /// decides. 0 (the default) disables it: then only the dual tolerance
-    /// ends the solve. Ignored with constraint blocks or with bounds as
-    /// augmented-Lagrangian rows, where the iterates may be infeasible and
-    /// a stalled objective does not imply a KKT point.
+    /// Ceres's function tolerance, for problems without augmented-Lagrangian
+    /// rows (no constraint blocks; parameter bounds allowed when
+    /// hard_parameter_bounds is on): converged when a full Newton step
+    /// changes the cost by at most this fraction of it, |ΔF| ≤
+    /// function_tolerance · |F|, as ceres::Solve decides (Ceres's default is
+    /// 1e-6). 0 (the default) disables it: with Ceres's default, a full
+    /// projected step in a flat region of a bound-constrained problem (HS
+    /// TP 25) stops the solve far from its solution. Ignored with constraint
+    /// blocks or with bounds as augmented-Lagrangian rows, where the
+    /// iterates may be infeasible and a stalled objective does not imply a
+    /// KKT point.
     double function_tolerance = 0.0;
+    /// Ceres's parameter tolerance, where function_tolerance applies:
+    /// converged when a full step moves x by at most (‖x‖∞ +
+    /// parameter_tolerance) · parameter_tolerance (∞-norms, in tangent
+    /// space; Ceres's default is 1e-8). 0 (the default) disables it.
+    double parameter_tolerance = 0.0;
 
     // --- Newton step -------------------------------------------------------
 
@@ -196,8 +207,6 @@ struct Solver {
     /// multipliers more (warm starts); larger ones let the first
     /// subproblems move far from infeasible starts.
     double mu_init = 1e-2;
-    /// Smallest μ.
-    double mu_min = 1e-9;
     /// Primal proximal weight ρ: adds ρ/2 ‖x ⊖ x_e‖² to each subproblem
     /// (0 disables it).
     double rho = 0.0;
