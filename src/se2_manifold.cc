@@ -32,10 +32,12 @@ bool SE2Manifold::Plus(const double* x, const double* delta,
   const double v = b * delta[0] + a * delta[1];
   const double c = std::cos(x[2]);
   const double s = std::sin(x[2]);
-  const double theta = x[2] + delta[2];
   x_plus_delta[0] = x[0] + c * u - s * v;
   x_plus_delta[1] = x[1] + s * u + c * v;
-  x_plus_delta[2] = theta;
+  // The principal heading, so that Plus(X, Minus(Y, X)) = Y for headings in
+  // [−π, π]. remainder is exact and returns θ itself for θ in [−π, π], so
+  // Plus(X, 0) = X there.
+  x_plus_delta[2] = std::remainder(x[2] + delta[2], kTwoPi);
   return true;
 }
 

@@ -12,10 +12,8 @@
 
 #include "Eigen/Core"
 #include "ceres/autodiff_cost_function.h"
-#include "ceres/manifold_test_utils.h"
 #include "ceres/problem.h"
 #include "ceres/solver.h"
-#include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "lie_group_test_utils.h"
 #include "unsupported/Eigen/MatrixFunctions"
@@ -23,16 +21,9 @@
 namespace proxnlp {
 namespace {
 
-using ceres::HasCorrectMinusJacobianAt;
-using ceres::HasCorrectPlusJacobianAt;
-using ceres::HasCorrectRightMultiplyByPlusJacobianAt;
-using ceres::MinusPlusIsIdentityAt;
-using ceres::MinusPlusJacobianIsIdentityAt;
-using ceres::PlusMinusIsIdentityAt;
 using ceres::Vector;
-using ceres::XMinusXIsZeroAt;
-using ceres::XPlusZeroIsXAt;
 using testing::ExpectFirstOrderTaylor;
+using testing::ExpectManifoldInvariants;
 using testing::RandomVector;
 
 template <class Traits>
@@ -60,7 +51,7 @@ TYPED_TEST(LieGroupManifold, InvariantsHoldAtPointsFromIdentityToBeyondPi) {
       const Vector x = Traits::PointWithAngle(angle, &rng);
       const Vector delta = Traits::StepWithAngle(step_angle, &rng);
       const Vector y = Traits::OtherPoint(angle, step_angle, &rng);
-      EXPECT_THAT_MANIFOLD_INVARIANTS_HOLD(manifold, x, delta, y, 1e-9);
+      ExpectManifoldInvariants(manifold, x, delta, y, 1e-9);
     }
   }
 }

@@ -15,6 +15,8 @@
 
 #include "Eigen/Core"
 #include "Eigen/Geometry"
+#include "ceres/manifold_test_utils.h"
+#include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "proxnlp/se2_manifold.h"
 #include "proxnlp/se3_manifold.h"
@@ -32,6 +34,24 @@ inline Eigen::Vector4d QuaternionWithAngle(double angle, std::mt19937* rng) {
   axis.normalize();
   const Eigen::Quaterniond q(Eigen::AngleAxisd(angle, axis));
   return q.coeffs();
+}
+
+// Ceres's manifold invariants at x, δ and y (the matchers of
+// EXPECT_THAT_MANIFOLD_INVARIANTS_HOLD, which it names unqualified).
+inline void ExpectManifoldInvariants(const ceres::Manifold& manifold,
+                                     const ceres::Vector& x,
+                                     const ceres::Vector& delta,
+                                     const ceres::Vector& y, double tolerance) {
+  using ceres::HasCorrectMinusJacobianAt;
+  using ceres::HasCorrectPlusJacobianAt;
+  using ceres::HasCorrectRightMultiplyByPlusJacobianAt;
+  using ceres::MinusPlusIsIdentityAt;
+  using ceres::MinusPlusJacobianIsIdentityAt;
+  using ceres::PlusMinusIsIdentityAt;
+  using ceres::Vector;
+  using ceres::XMinusXIsZeroAt;
+  using ceres::XPlusZeroIsXAt;
+  EXPECT_THAT_MANIFOLD_INVARIANTS_HOLD(manifold, x, delta, y, tolerance);
 }
 
 inline Eigen::VectorXd RandomVector(int size, double scale, std::mt19937* rng) {
@@ -106,8 +126,11 @@ struct SE2Traits : LieGroupTraits<SE2Manifold, 3, 3> {
   static constexpr int kPointSize = 2;
   static constexpr double kExpPointAngle = 0.4;
 
+  // Principal headings (the invariants hold for those), near ±π too, but
+  // not within the 1e-4 of the Ridders differences of Ceres's Plus-Jacobian
+  // check or the 1e-3 of the Taylor checks: Plus wraps the heading there.
   static std::vector<double> PointAngles() {
-    return {0.0, 1e-9, 1.0, -2.0, 2.0, kPi - 1e-7, kPi, -kPi + 1e-7, 7.0};
+    return {0.0, 1e-9, 1.0, -2.0, 2.0, kPi - 0.01, -kPi + 0.01};
   }
   static std::vector<double> StepAngles() {
     return {0.0, 1e-9, 0.5, -(kPi - 1e-3)};
@@ -126,9 +149,10 @@ struct SE2Traits : LieGroupTraits<SE2Manifold, 3, 3> {
     delta[2] = turn;
     return delta;
   }
-  // A relative heading within (−π, π) of x, so that Plus∘Minus is exact.
+  // A principal heading, so that Plus∘Minus is exact.
   static Point OtherPoint(double heading, double turn, std::mt19937* rng) {
-    return PointWithAngle(heading + 0.6 * turn + 0.3, rng);
+    return PointWithAngle(std::remainder(heading + 0.6 * turn + 0.3, 2 * kPi),
+                          rng);
   }
 
   // The homogeneous 3×3 matrix of a pose.

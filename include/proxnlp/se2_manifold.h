@@ -22,11 +22,14 @@ namespace proxnlp {
 /// the exact group exponential: a tangent step is a constant-velocity motion
 /// (a circular arc), not a straight translation plus a turn.
 ///
-/// Plus adds φ to θ without wrapping, so Plus(X, 0) = X exactly and θ may
-/// leave (−π, π] along a solve. Minus wraps the relative heading into
-/// [−π, π]: Log is the principal one, and Plus(X, Minus(Y, X)) = Y holds up to
-/// a multiple of 2π in θ (exactly when θ_Y − θ_X ∈ [−π, π]). Minus is not
-/// continuous where the relative heading crosses ±π.
+/// Plus returns the principal heading θ + φ wrapped into [−π, π], and Minus
+/// the principal relative heading (Log is the principal one), so Ceres's
+/// manifold invariants hold for headings in [−π, π]: Plus(X, 0) = X and
+/// Plus(X, Minus(Y, X)) = Y exactly (a heading outside [−π, π] is wrapped by
+/// the first Plus, as Ceres's own 2D pose-graph example does). The stored
+/// heading jumps by 2π where it crosses ±π, and Minus is not continuous where
+/// the relative heading does; functions of the pose should use cos θ and
+/// sin θ (or the relative pose), which do not see the jump.
 class SE2Manifold final : public ceres::Manifold {
  public:
   /// 3 numbers per point (see the storage above).
