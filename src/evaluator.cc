@@ -178,6 +178,13 @@ Evaluator::Evaluator(const Program& program, const EvaluatorOptions& options)
   values_.resize(num_values);
   jacobians_.resize(num_jacobian_values);
   pair_values_.resize(num_pair_values);
+  if (exact) {
+    std::vector<bool> second_order(blocks_.size());
+    for (size_t i = 0; i < blocks_.size(); ++i) {
+      second_order[i] = states_[i].use_second_order;
+    }
+    curvature_ = ManifoldCurvature::Create(program, blocks_, second_order);
+  }
   hessian_pattern_.Finalize(&hessian_);
   jacobian_pattern_.Finalize(&jacobian_);
   for (int v = 0; v < num_variables; ++v) {
@@ -300,6 +307,10 @@ bool Evaluator::EvaluateBlock(int index, const double* x, bool derivatives,
       tangent.noalias() =
           ambient * ConstMatrixRef(plus_jacobian(v), variable.ambient_size,
                                    variable.tangent_size);
+    }
+    if (curvature_ != nullptr) {
+      curvature_->RecordBlock(index, values, scratch->jacobian_pointers.data(),
+                              *multipliers, constraint_scales_);
     }
   }
 
@@ -428,8 +439,8 @@ bool Evaluator::EvaluateBlock(int index, const double* x, bool derivatives,
     const auto h = hessian.block(ambient_hessian_offsets[pair->p],
                                  ambient_hessian_offsets[pair->q],
                                  vp.ambient_size, vq.ambient_size);
-    // Second-order terms of the retractions are left out: they vanish at
-    // a stationary point and Ceres's manifolds are second-order accurate.
+    // The retraction's own second-order term, Σ_a ∂L/∂x_a ∂²Plus_a, is
+    // added per variable once all blocks are in (ManifoldCurvature).
     if (vp.manifold == nullptr && vq.manifold == nullptr) {
       out += h;
     } else {
@@ -486,6 +497,10 @@ bool Evaluator::EvaluateBlocks(const double* x, bool derivatives,
     }
   }
   if (all_ok) Assemble(derivatives);
+  if (all_ok && derivatives && curvature_ != nullptr) {
+    curvature_->AddToHessian(x, *multipliers, hessian_pattern_,
+                             options_.num_threads, hessian_.valuePtr());
+  }
   time_in_seconds_ += Seconds() - start;
   return all_ok;
 }

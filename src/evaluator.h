@@ -8,12 +8,14 @@
 #ifndef PROXNLP_SRC_EVALUATOR_H_
 #define PROXNLP_SRC_EVALUATOR_H_
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "Eigen/Core"
 #include "Eigen/SparseCore"
 #include "block_sparse_pattern.h"
+#include "manifold_curvature.h"
 #include "program.h"
 #include "proxnlp/types.h"
 
@@ -42,7 +44,8 @@ class Evaluator {
   // F, ∇F, c, J and H at x. H is the Gauss–Newton model of the residual
   // blocks plus, with EXACT, the second-order terms of every
   // SecondOrderFunction: ∇²g for objective terms, Σ λ_k ∇²c_k for constraint
-  // blocks with λ = `multipliers`, and Σ ρ'·r_k ∇²r_k for residual blocks.
+  // blocks with λ = `multipliers`, and Σ ρ'·r_k ∇²r_k for residual blocks;
+  // and the curvature term of every curved Plus (manifold_curvature.h).
   // With BFGS, H is left zero (the minimizer keeps its own model in H's
   // pattern). The outputs are read-only: the Newton step works on a copy.
   bool EvaluateDerivatives(const double* x, const Vector& multipliers,
@@ -124,6 +127,9 @@ class Evaluator {
   // row-major), at plus_jacobian_offsets_[v].
   std::vector<double> plus_jacobians_;
   std::vector<int> plus_jacobian_offsets_;
+
+  // EXACT: the retractions' curvature term (null when no Plus is curved).
+  std::unique_ptr<ManifoldCurvature> curvature_;
 
   BlockSparsePattern hessian_pattern_;
   BlockSparsePattern jacobian_pattern_;

@@ -481,8 +481,10 @@ class ExactTest : public ::testing::Test {
   }
 
   // Ambient gradient of the Lagrangian F + λᵀc (the constraint block's rows;
-  // bounds are linear) at z = (y, q), from first derivatives only.
-  VectorXd AmbientLagrangianGradient(const VectorXd& z) const {
+  // bounds are linear) at z = (y, q), from first derivatives only; without
+  // the Gauss–Newton block `linear_` if asked.
+  VectorXd AmbientLagrangianGradient(const VectorXd& z,
+                                     bool with_gauss_newton = true) const {
     const double* parameters[2] = {z.data(), z.data() + 3};
     VectorXd gradient = VectorXd::Zero(7);
     auto add = [&](const ceres::CostFunction* function, int rows,
@@ -500,7 +502,9 @@ class ExactTest : public ::testing::Test {
       loss_->Evaluate(r.squaredNorm(), rho);
       return VectorXd(rho[1] * r);
     });
-    add(linear_, 3, [](const VectorXd& r) { return r; });
+    if (with_gauss_newton) {
+      add(linear_, 3, [](const VectorXd& r) { return r; });
+    }
     add(term_, 1, [](const VectorXd&) { return VectorXd::Ones(1); });
     add(constraint_, 2,
         [&](const VectorXd&) { return VectorXd(multipliers_.head(2)); });
@@ -541,8 +545,8 @@ TEST_F(ExactTest, HessianIncludesSecondOrderTerms) {
       << error;
 
   // Ambient Hessian of the Lagrangian by differences of its exact gradient,
-  // taken to the tangent space by the PlusJacobian. (The retraction's own
-  // curvature is left out by design, see Evaluator.)
+  // taken to the tangent space by the PlusJacobian, plus the retraction's
+  // curvature below.
   const VectorXd z = Eigen::Map<const VectorXd>(x_.data(), 7);
   MatrixXd ambient_hessian(7, 7);
   for (int j = 0; j < 7; ++j) {
@@ -555,7 +559,23 @@ TEST_F(ExactTest, HessianIncludesSecondOrderTerms) {
         1e-3);
   }
   const MatrixXd plus = PlusJacobian();
-  const MatrixXd expected = plus.transpose() * ambient_hessian * plus;
+  MatrixXd expected = plus.transpose() * ambient_hessian * plus;
+  // EigenQuaternionManifold: ∂²Plus/∂δ_i∂δ_j = −δ_ij q, so the curvature
+  // term is −(g·q) I on q's block, g the ambient Lagrangian gradient of the
+  // blocks with second-order terms (not the Gauss–Newton `linear_`) with
+  // the bound rows' multipliers (∇c = a unit vector) added.
+  VectorXd gradient = AmbientLagrangianGradient(z, /*with_gauss_newton=*/false);
+  for (const FunctionBlock& block : program_.constraint_blocks) {
+    if (block.kind != FunctionKind::kBound) continue;
+    const int offset =
+        program_.variables[block.parameters[0].variable].ambient_offset;
+    for (int r = 0; r < block.num_rows; ++r) {
+      gradient[offset + block.bounded_coordinates[r]] +=
+          multipliers_[block.row_offset + r];
+    }
+  }
+  expected.bottomRightCorner(3, 3) -=
+      gradient.tail(4).dot(z.tail(4)) * Eigen::Matrix3d::Identity();
   const MatrixXd hessian = SymmetricFromLower(evaluator.hessian());
   EXPECT_TRUE(Near(hessian, expected, 1e-9));
 
@@ -643,8 +663,16 @@ TEST(ExactHessian, ClosedFormOfTermAndWeightedConstraints) {
   RowMajorMatrix pq(4, 3);
   ASSERT_TRUE(program.variables[1].manifold->PlusJacobian(q, pq.data()));
   plus.bottomRightCorner(4, 3) = pq;
-  EXPECT_TRUE(Near(SymmetricFromLower(evaluator.hessian()),
-                   plus.transpose() * h * plus, 1e-13));
+  // The retraction's curvature: −(∂L/∂q · q) I on q's block
+  // (EigenQuaternionManifold, ∂²Plus = −δ_ij q), with
+  //   ∂g/∂q = (q1 q2, q0 q2, q0 q1, −y1 sin(y1 q3)),
+  //   ∂c0/∂q = (q3, −q2, −q1, q0),   ∂c1/∂q = (0, sin(y2) e^{q1}, 0, 0).
+  const double radial = 3.0 * q[0] * q[1] * q[2] - y[1] * q[3] * sin_yq +
+                        l0 * (2.0 * q[0] * q[3] - 2.0 * q[1] * q[2]) +
+                        l1 * std::sin(y[2]) * eq * q[1];
+  MatrixXd expected = plus.transpose() * h * plus;
+  expected.bottomRightCorner(3, 3) -= radial * Eigen::Matrix3d::Identity();
+  EXPECT_TRUE(Near(SymmetricFromLower(evaluator.hessian()), expected, 1e-13));
 
   // Gradient of g alone (constraints are not in F), closed form in y.
   EXPECT_NEAR(evaluator.gradient()[0], 0.2 * e * y[2] * y[2], 1e-14);
