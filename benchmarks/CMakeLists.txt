@@ -48,8 +48,9 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mgh/mgh_runner.cc)
   target_link_libraries(mgh_runner PRIVATE proxnlp gflags)
 endif()
 
-# Scale benchmarks (pose graphs, trajectory optimisation): plain programs
-# with gflags, compared against Ceres and, when found, IPOPT.
+# Scale benchmarks (pose graphs, trajectory optimisation, bundle adjustment):
+# plain programs with gflags, compared against Ceres and, when found, IPOPT.
 add_subdirectory(common)
 add_subdirectory(pose_graph)
 add_subdirectory(trajectory)
+add_subdirectory(bundle_adjustment)

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "parallel_for.h"
+#include "robust_loss_hessian.h"
 
 namespace proxnlp::internal {
 namespace {
@@ -56,7 +57,11 @@ struct Evaluator::BlockState {
   int pairs_begin = 0;       // into pairs_
   int pairs_end = 0;
   int pair_values_offset = -1;  // into pair_values_ (second-order only)
+  // Into loss_gradients_ (residual blocks with a loss, EXACT only).
+  int loss_gradient_offset = -1;
   bool use_second_order = false;
+  // The last evaluation left a rank-one loss curvature term to add.
+  bool loss_curvature = false;
   double cost = 0.0;
 };
 
@@ -127,6 +132,7 @@ Evaluator::Evaluator(const Program& program, const EvaluatorOptions& options)
   }
 
   int num_values = 0, num_jacobian_values = 0, num_pair_values = 0;
+  int num_loss_gradient_values = 0;
   for (size_t i = 0; i < blocks_.size(); ++i) {
     const FunctionBlock& block = *blocks_[i];
     BlockState& state = states_[i];
@@ -174,8 +180,18 @@ Evaluator::Evaluator(const Program& program, const EvaluatorOptions& options)
       }
     }
     state.pairs_end = static_cast<int>(pairs_.size());
+    if (exact && block.kind == FunctionKind::kResidual &&
+        block.loss != nullptr) {
+      state.loss_gradient_offset = num_loss_gradient_values;
+      for (const FunctionParameter& parameter : block.parameters) {
+        if (parameter.variable < 0) continue;
+        num_loss_gradient_values +=
+            2 * program.variables[parameter.variable].tangent_size;
+      }
+    }
   }
   values_.resize(num_values);
+  loss_gradients_.resize(num_loss_gradient_values);
   jacobians_.resize(num_jacobian_values);
   pair_values_.resize(num_pair_values);
   hessian_pattern_.Finalize(&hessian_);
@@ -319,33 +335,29 @@ bool Evaluator::EvaluateBlock(int index, const double* x, bool derivatives,
       GrowTo(&scratch->uncorrected_values, rows);
       double* uncorrected = scratch->uncorrected_values.data();
       std::copy(values, values + rows, uncorrected);
-      // The loss correction of Triggs et al. ("Bundle adjustment — a modern
-      // synthesis", §4.3), as Ceres applies it: scaled residual r̃ and
-      // Jacobian J̃ with J̃ᵀr̃ = ρ'Jᵀr and J̃ᵀJ̃ ≈ ∇²(½ρ).
+      // Ceres's loss correction, and under EXACT the curvature it drops
+      // (robust_loss_hessian.h).
+      state.loss_curvature = false;
       if (block.loss != nullptr) {
-        const double sqrt_rho1 = std::sqrt(rho[1]);
-        double residual_scaling = sqrt_rho1;
-        double alpha_sq_norm = 0.0;
-        if (squared_norm > 0.0 && rho[2] > 0.0) {
-          const double d = 1.0 + 2.0 * squared_norm * rho[2] / rho[1];
-          const double alpha = 1.0 - std::sqrt(d);
-          residual_scaling = sqrt_rho1 / (1.0 - alpha);
-          alpha_sq_norm = alpha / squared_norm;
-        }
+        const LossCorrection correction = MakeLossCorrection(
+            rho, squared_norm,
+            state.loss_gradient_offset >= 0 ? loss_curvature_weight_ : 0.0);
+        state.loss_curvature = correction.curvature != 0.0;
+        double* loss_gradient =
+            state.loss_curvature
+                ? loss_gradients_.data() + state.loss_gradient_offset
+                : nullptr;
         for (int p = 0; p < num_parameters; ++p) {
           const int v = block.parameters[p].variable;
           if (v < 0) continue;
-          MatrixRef jacobian(jacobians + jacobian_offsets[p], rows,
-                             program_.variables[v].tangent_size);
-          if (alpha_sq_norm != 0.0) {
-            const Eigen::RowVectorXd rtj =
-                ConstMatrixRef(uncorrected, rows, 1).transpose() * jacobian;
-            jacobian -=
-                alpha_sq_norm * ConstMatrixRef(uncorrected, rows, 1) * rtj;
-          }
-          jacobian *= sqrt_rho1;
+          const int t = program_.variables[v].tangent_size;
+          CorrectJacobian(correction, uncorrected, rows, t,
+                          jacobians + jacobian_offsets[p], loss_gradient);
+          if (loss_gradient != nullptr) loss_gradient += 2 * t;
         }
-        for (int k = 0; k < rows; ++k) values[k] *= residual_scaling;
+        for (int k = 0; k < rows; ++k) {
+          values[k] *= correction.residual_scaling;
+        }
       }
       if (state.use_second_order) {
         for (int k = 0; k < rows; ++k) weights[k] = rho[1] * uncorrected[k];
@@ -552,6 +564,29 @@ void Evaluator::Assemble(bool derivatives) {
           jacobians_.data() + jacobian_offsets[pair.q], block.num_rows,
           hessian_.valuePtr());
     }
+    if (state.loss_curvature) AddLossCurvature(block, state);
+  }
+}
+
+void Evaluator::AddLossCurvature(const FunctionBlock& block,
+                                 const BlockState& state) {
+  // Parameter p's g_p and w·g_p, after those of the variables before p.
+  const auto loss_gradient = [&](int p) {
+    int offset = state.loss_gradient_offset;
+    for (int k = 0; k < p; ++k) {
+      const int v = block.parameters[k].variable;
+      if (v >= 0) offset += 2 * program_.variables[v].tangent_size;
+    }
+    return loss_gradients_.data() + offset;
+  };
+  for (int k = state.pairs_begin; k < state.pairs_end; ++k) {
+    const Pair& pair = pairs_[k];
+    const int tp =
+        program_.variables[block.parameters[pair.p].variable].tangent_size;
+    // w·g_p g_qᵀ, as the product of two one-row matrices.
+    hessian_pattern_.AddTransposeProduct(
+        pair.block_id, loss_gradient(pair.p) + tp, loss_gradient(pair.q), 1,
+        hessian_.valuePtr());
   }
 }
 

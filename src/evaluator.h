@@ -42,7 +42,10 @@ class Evaluator {
   // F, ∇F, c, J and H at x. H is the Gauss–Newton model of the residual
   // blocks plus, with EXACT, the second-order terms of every
   // SecondOrderFunction: ∇²g for objective terms, Σ λ_k ∇²c_k for constraint
-  // blocks with λ = `multipliers`, and Σ ρ'·r_k ∇²r_k for residual blocks.
+  // blocks with λ = `multipliers`, and Σ ρ'·r_k ∇²r_k for residual blocks;
+  // and, for residual blocks with a loss, the curvature 2ρ''·JᵀrrᵀJ that
+  // Ceres's correction drops when ρ'' < 0, with the weight of
+  // set_loss_curvature_weight.
   // With BFGS, H is left zero (the minimizer keeps its own model in H's
   // pattern). The outputs are read-only: the Newton step works on a copy.
   bool EvaluateDerivatives(const double* x, const Vector& multipliers,
@@ -62,6 +65,17 @@ class Evaluator {
   bool Minus(const double* y, const double* x, double* delta) const;
 
   double time_in_seconds() const { return time_in_seconds_; }
+
+  // From the next evaluation on, with EXACT, the curvature 2ρ''·JᵀrrᵀJ of
+  // the residual blocks with a loss enters H with weight β ∈ [0, 1]
+  // (robust_loss_hessian.h): 0, the default, is Ceres's corrected model,
+  // 1 the exact Hessian of ½ρ(‖r‖²).
+  void set_loss_curvature_weight(double weight) {
+    loss_curvature_weight_ = weight;
+  }
+  // Whether that weight can change H: EXACT, and residual blocks with a
+  // loss on variables.
+  bool has_loss_curvature() const { return !loss_gradients_.empty(); }
 
   // From the next evaluation on, the objective F (residual blocks and
   // objective terms) is multiplied by `scale` > 0: cost, gradient and
@@ -88,6 +102,8 @@ class Evaluator {
   bool EvaluateBlock(int index, const double* x, bool derivatives,
                      const Vector* multipliers, Scratch* scratch);
   void Assemble(bool derivatives);
+  // Adds the block's rank-one loss curvature w·ggᵀ (robust_loss_hessian.h).
+  void AddLossCurvature(const FunctionBlock& block, const BlockState& state);
   // Multiplies the block's values and tangent Jacobian rows by `scales`.
   void ScaleRows(const double* scales, const FunctionBlock& block,
                  bool derivatives, const BlockState& state);
@@ -117,6 +133,9 @@ class Evaluator {
   // contribution is computed while the block is evaluated) their values.
   std::vector<Pair> pairs_;
   std::vector<double> pair_values_;
+  // Per residual block with a loss under EXACT, per variable parameter p:
+  // g_p = J_pᵀr and w·g_p (robust_loss_hessian.h).
+  std::vector<double> loss_gradients_;
   // Per block: did its last evaluation succeed (char, not bool, so that
   // threads write distinct bytes).
   std::vector<char> block_ok_;
@@ -136,6 +155,7 @@ class Evaluator {
   SparseMatrix hessian_;
   double time_in_seconds_ = 0.0;
   double objective_scale_ = 1.0;
+  double loss_curvature_weight_ = 0.0;
   Vector constraint_scales_;
 };
 

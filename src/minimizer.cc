@@ -14,6 +14,7 @@
 #include "merit_function.h"
 #include "newton_step.h"
 #include "quasi_newton.h"
+#include "robust_loss_hessian.h"
 #include "step_search.h"
 #include "termination.h"
 
@@ -103,6 +104,8 @@ class PdalMinimizer {
   std::unique_ptr<BclOuterLoop> outer_;
   std::unique_ptr<QuasiNewtonModel> quasi_newton_;
   Iterate iterate_;
+  // The weight of the robust losses' curvature in H (EXACT).
+  LossCurvatureDamping loss_curvature_;
 };
 
 bool PdalMinimizer::UpdateSubproblem(const Vector& c, double violation,
@@ -264,6 +267,7 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
     newton_.EnsureProjectedDescent(current, iterate_, &dx, &dlambda);
 
     // The search along it, and the move.
+    const double cost = evaluator_->cost();
     if (!search_.Search(newton_, current, iterate_, c, dx, dlambda, &step,
                         &error)) {
       termination_.End(TerminationType::FAILURE, error);
@@ -280,6 +284,11 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
     const Vector lambda_old = iterate_.lambda;
     iterate_.x = search_.trial_x();
     iterate_.lambda = search_.trial_lambda();
+    if (evaluator_->has_loss_curvature()) {
+      loss_curvature_.Update(step.step_size, step.merit_decrease,
+                             step.cost_decrease, cost);
+      evaluator_->set_loss_curvature_weight(loss_curvature_.weight());
+    }
     if (!Evaluate(&error) &&
         !search_.Retreat(x_old, lambda_old, dx, dlambda, &step, &iterate_.x,
                          &iterate_.lambda, &error)) {

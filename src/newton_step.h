@@ -23,6 +23,9 @@ struct StepInfo {
   double step_norm = 0.0;
   double regularization = 0.0;
   int line_search_evaluations = 0;
+  // The merit and F at the iterate minus those at the accepted point.
+  double merit_decrease = 0.0;
+  double cost_decrease = 0.0;
 };
 
 // Counts and time of the linear solves, for the Summary.

@@ -92,8 +92,10 @@ bool StepSearch::Search(const NewtonStep& newton, const Subproblem& subproblem,
     if (correction.size() > 0) scaled_step += (alpha * alpha) * correction;
     return scaled_step;
   };
-  // The merit at the last trial, which is the accepted one on success.
+  // The merit and F at the last trial, which is the accepted one on success.
   double trial_merit = 0.0;
+  double trial_cost = 0.0;
+  const double cost0 = evaluator_->cost();
   auto merit_at = [&](double alpha) {
     double cost_trial = 0.0;
     const Vector scaled_step = path_step(alpha);
@@ -113,6 +115,7 @@ bool StepSearch::Search(const NewtonStep& newton, const Subproblem& subproblem,
     }
     trial_merit =
         merit_.Value(subproblem, cost_trial, c_trial, trial_lambda_, trial_x_);
+    trial_cost = cost_trial;
     return trial_merit;
   };
   // Second-order correction: when the full step fails, usually because the
@@ -173,6 +176,8 @@ bool StepSearch::Search(const NewtonStep& newton, const Subproblem& subproblem,
   }
   step->step_size = search.step_size;
   step->step_norm = InfNorm(path_step(search.step_size));
+  step->merit_decrease = merit0 - trial_merit;
+  step->cost_decrease = cost0 - trial_cost;
   return true;
 }
 
