@@ -2,6 +2,7 @@
 
 #include "bound_projection.h"
 #include "constraint_projector.h"
+#include "finite_difference_hessian.h"
 #include "hard_bounds.h"
 #include "problem_impl.h"
 
@@ -22,6 +23,36 @@ void FillProblemCounts(const Program& program, Solver::Summary* summary) {
   summary->num_equality_constraints = program.num_equality_constraints;
   summary->num_inequality_constraints = program.num_inequality_constraints;
   summary->num_bound_constraints = program.num_bound_constraints;
+}
+
+// Where each block's second-order term comes from (bounds are linear and not
+// counted).
+void FillHessianCounts(const Program& program, HessianApproximation hessian,
+                       Solver::Summary* summary) {
+  summary->num_exact_hessian_blocks = 0;
+  summary->num_finite_difference_hessian_blocks = 0;
+  summary->num_gauss_newton_hessian_blocks = 0;
+  if (hessian == HessianApproximation::BFGS) return;
+  for (const auto* list : {&program.residual_blocks, &program.constraint_blocks,
+                           &program.objective_terms}) {
+    for (const FunctionBlock& block : *list) {
+      if (block.kind == FunctionKind::kBound) continue;
+      const SecondOrderSource source = hessian == HessianApproximation::EXACT
+                                           ? block.second_order_source
+                                           : SecondOrderSource::kNone;
+      switch (source) {
+        case SecondOrderSource::kExact:
+          ++summary->num_exact_hessian_blocks;
+          break;
+        case SecondOrderSource::kFiniteDifferences:
+          ++summary->num_finite_difference_hessian_blocks;
+          break;
+        case SecondOrderSource::kNone:
+          ++summary->num_gauss_newton_hessian_blocks;
+          break;
+      }
+    }
+  }
 }
 
 KktSolverOptions TranslateKktSolverOptions(const Solver::Options& options,
@@ -139,7 +170,12 @@ bool Preprocess(const Solver::Options& options, Problem* problem,
     *error = "Invalid problem: " + reason;
     return false;
   }
+  if (options.hessian_approximation == HessianApproximation::EXACT) {
+    AddFiniteDifferenceHessians(
+        options.expert.finite_difference_residual_hessians, &program);
+  }
   FillProblemCounts(program, summary);
+  FillHessianCounts(program, options.hessian_approximation, summary);
   out->linear_solver_type = ResolveLinearSolverType(options, program);
   summary->linear_solver_type_used = out->linear_solver_type;
   summary->num_threads_used = options.num_threads;

@@ -103,6 +103,9 @@ class ProgramBuilder {
     for (FunctionBlock* block : AllBlocks()) {
       block->second_order =
           dynamic_cast<const SecondOrderFunction*>(block->function);
+      if (block->second_order != nullptr) {
+        block->second_order_source = SecondOrderSource::kExact;
+      }
     }
     return true;
   }

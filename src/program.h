@@ -44,6 +44,12 @@ struct FunctionParameter {
 
 enum class FunctionKind { kResidual, kConstraint, kBound, kObjectiveTerm };
 
+// Where a block's second-order term Σ_k w_k ∇²c_k comes from under EXACT:
+// none (Gauss–Newton: JᵀJ for residual blocks, nothing for the others), its
+// own SecondOrderFunction, or finite differences of its Jacobian
+// (src/finite_difference_hessian.h).
+enum class SecondOrderSource { kNone, kExact, kFiniteDifferences };
+
 // A residual block, constraint block, objective term, or the bounds of one
 // variable block (c = the bounded coordinates of the variable, in a BoxSet).
 struct FunctionBlock {
@@ -51,6 +57,7 @@ struct FunctionBlock {
   const ceres::CostFunction* function = nullptr;  // null for kBound
   const ceres::LossFunction* loss = nullptr;      // kResidual only
   const SecondOrderFunction* second_order = nullptr;
+  SecondOrderSource second_order_source = SecondOrderSource::kNone;
   const ConstraintSet* set = nullptr;  // kConstraint and kBound
   ConstraintBlock* source = nullptr;   // kConstraint: where multipliers live
   std::vector<FunctionParameter> parameters;
@@ -72,6 +79,8 @@ struct Program {
   std::vector<FunctionBlock> objective_terms;
   // Sets created for the bound blocks.
   std::vector<std::unique_ptr<ConstraintSet>> owned_sets;
+  // Second-order terms created for blocks that have none of their own.
+  std::vector<std::unique_ptr<SecondOrderFunction>> owned_second_order;
 
   int num_ambient = 0;
   int num_tangent = 0;

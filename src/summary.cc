@@ -125,6 +125,14 @@ std::string Solver::Summary::FullReport() const {
 
   report += "Minimizer:\n";
   Row(&report, "Hessian approximation", ToString(hessian_approximation));
+  // Which second-order term each kind of block got (BFGS models them all).
+  if (hessian_approximation != HessianApproximation::BFGS &&
+      num_exact_hessian_blocks >= 0) {
+    Row(&report, "  Exact block Hessians", Int(num_exact_hessian_blocks));
+    Row(&report, "  Finite-difference Hessians",
+        Int(num_finite_difference_hessian_blocks));
+    Row(&report, "  Gauss-Newton blocks", Int(num_gauss_newton_hessian_blocks));
+  }
   Row(&report, "", "Given", "Used");
   Row(&report, "Linear solver", ToString(linear_solver_type_given),
       ToString(linear_solver_type_used));

@@ -22,122 +22,20 @@
 #include "ceres/rotation.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
+#include "hessian_test_utils.h"
+#include "math_functor.h"
 #include "test_problems.h"
 
 namespace proxnlp {
 namespace {
 
-using Blocks = std::vector<std::vector<double>>;
-
-std::vector<const double*> Pointers(const Blocks& blocks) {
-  std::vector<const double*> pointers;
-  for (const auto& block : blocks) pointers.push_back(block.data());
-  return pointers;
-}
-
-int TotalSize(const Blocks& blocks) {
-  int n = 0;
-  for (const auto& block : blocks) n += static_cast<int>(block.size());
-  return n;
-}
-
-// Σ_k w_k ∇c_k(x), stacked over the parameter blocks, from the Jacobians
-// `function` computes.
-std::vector<double> WeightedGradient(const ceres::CostFunction& function,
-                                     const Blocks& blocks,
-                                     const std::vector<double>& weights) {
-  const int m = function.num_residuals();
-  std::vector<double> residuals(m);
-  std::vector<std::vector<double>> jacobians;
-  std::vector<double*> jacobian_pointers;
-  for (const auto& block : blocks) {
-    jacobians.emplace_back(m * block.size());
-  }
-  for (auto& jacobian : jacobians) jacobian_pointers.push_back(jacobian.data());
-  EXPECT_TRUE(function.Evaluate(Pointers(blocks).data(), residuals.data(),
-                                jacobian_pointers.data()));
-  std::vector<double> gradient;
-  for (size_t b = 0; b < blocks.size(); ++b) {
-    const int size = static_cast<int>(blocks[b].size());
-    for (int j = 0; j < size; ++j) {
-      double sum = 0.0;
-      for (int k = 0; k < m; ++k)
-        sum += weights[k] * jacobians[b][k * size + j];
-      gradient.push_back(sum);
-    }
-  }
-  return gradient;
-}
-
-// Blocks with stacked coordinate `index` moved by `step`.
-Blocks Perturbed(Blocks blocks, int index, double step) {
-  for (auto& block : blocks) {
-    if (index < static_cast<int>(block.size())) {
-      block[index] += step;
-      break;
-    }
-    index -= static_cast<int>(block.size());
-  }
-  return blocks;
-}
-
-// The Hessian of wᵀc by the five-point central difference of the exact
-// weighted gradient (error O(h⁴) + O(ε/h), about 1e-11 here).
-std::vector<double> FiniteDifferenceHessian(const ceres::CostFunction& function,
-                                            const Blocks& blocks,
-                                            const std::vector<double>& weights,
-                                            double h = 1e-3) {
-  const int n = TotalSize(blocks);
-  std::vector<double> hessian(n * n);
-  for (int j = 0; j < n; ++j) {
-    const auto gp1 =
-        WeightedGradient(function, Perturbed(blocks, j, h), weights);
-    const auto gm1 =
-        WeightedGradient(function, Perturbed(blocks, j, -h), weights);
-    const auto gp2 =
-        WeightedGradient(function, Perturbed(blocks, j, 2 * h), weights);
-    const auto gm2 =
-        WeightedGradient(function, Perturbed(blocks, j, -2 * h), weights);
-    for (int i = 0; i < n; ++i) {
-      hessian[i * n + j] =
-          (8.0 * (gp1[i] - gm1[i]) - (gp2[i] - gm2[i])) / (12.0 * h);
-    }
-  }
-  return hessian;
-}
-
-std::vector<double> ExactHessian(const SecondOrderFunction& function,
-                                 const Blocks& blocks,
-                                 const std::vector<double>& weights) {
-  const int n = TotalSize(blocks);
-  std::vector<double> hessian(n * n, -12345.0);
-  EXPECT_TRUE(function.EvaluateWeightedHessian(Pointers(blocks).data(),
-                                               weights.data(), hessian.data()));
-  return hessian;
-}
-
-// The exact Hessian is symmetric and within `relative_tolerance` (relative
-// to its largest entry, or absolute below 1) of the finite-difference one.
-template <typename Function>
-void ExpectHessianMatchesFiniteDifferences(const Function& function,
-                                           const Blocks& blocks,
-                                           const std::vector<double>& weights,
-                                           double relative_tolerance = 1e-8) {
-  const int n = TotalSize(blocks);
-  const std::vector<double> exact = ExactHessian(function, blocks, weights);
-  const std::vector<double> numeric =
-      FiniteDifferenceHessian(function, blocks, weights);
-  double scale = 1.0;
-  for (double entry : exact) scale = std::max(scale, std::abs(entry));
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) {
-      EXPECT_EQ(exact[i * n + j], exact[j * n + i]) << i << ", " << j;
-      EXPECT_NEAR(exact[i * n + j], numeric[i * n + j],
-                  relative_tolerance * scale)
-          << "H(" << i << ", " << j << ")";
-    }
-  }
-}
+using testing::Blocks;
+using testing::ExactHessian;
+using testing::ExpectHessianMatchesFiniteDifferences;
+using testing::Math;
+using testing::MathFunctor;
+using testing::Pointers;
+using testing::TotalSize;
 
 // Values and the Jacobians of all blocks but `null_block` (-1: none) equal
 // those of the ceres::AutoDiffCostFunction with the same functor, bit for bit.
@@ -274,28 +172,10 @@ struct AngleAxisRotationFunctor {
 using testing::RelativePoseError;
 
 RelativePoseError* NewRelativePoseError() {
-  Eigen::Matrix<double, 6, 6> sqrt_information;
-  for (int i = 0; i < 6; ++i) {
-    for (int j = 0; j < 6; ++j) {
-      sqrt_information(i, j) =
-          (i == j) ? 2.0 + 0.5 * i : (j > i ? 0.1 * (i + j) : 0.0);
-    }
-  }
-  return new RelativePoseError(
-      Eigen::Vector3d(1.0, -0.5, 0.25),
-      Eigen::Quaterniond(0.9, 0.1, -0.3, 0.2).normalized(), sqrt_information);
+  return new RelativePoseError(testing::ExampleRelativePoseError());
 }
 
-Blocks PoseGraphPoint() {
-  const Eigen::Quaterniond q_a =
-      Eigen::Quaterniond(0.8, 0.2, 0.1, -0.4).normalized();
-  const Eigen::Quaterniond q_b =
-      Eigen::Quaterniond(0.7, -0.3, 0.4, 0.1).normalized();
-  return {{0.1, 0.2, -0.3},
-          {q_a.x(), q_a.y(), q_a.z(), q_a.w()},
-          {1.2, -0.4, 0.3},
-          {q_b.x(), q_b.y(), q_b.z(), q_b.w()}};
-}
+Blocks PoseGraphPoint() { return testing::ExamplePosePair(); }
 
 // Eigen vector operations on T: norm, cross, dot, scalar–matrix products with
 // doubles on either side.
@@ -638,207 +518,6 @@ TEST(AutoDiffFunction, NonFiniteHessianFails) {
 // ---------------------------------------------------------------------------
 // Every math function: gradient equal to ceres::Jet's, Hessian equal to
 // finite differences of Ceres's exact Jacobian.
-
-enum class Math {
-  kSqrt,
-  kCbrt,
-  kExp,
-  kExpm1,
-  kExp2,
-  kLog,
-  kLog10,
-  kLog2,
-  kLog1p,
-  kSin,
-  kCos,
-  kTan,
-  kAsin,
-  kAcos,
-  kAtan,
-  kSinh,
-  kCosh,
-  kTanh,
-  kErf,
-  kErfc,
-  kNorm,
-  kAbs,
-  kBesselJ0,
-  kBesselJ1,
-  kBesselJn,
-  kPowJetDouble,
-  kPowJetTwo,
-  kPowDoubleJet,
-  kPowJetJet,
-  kAtan2,
-  kAtan2JetDouble,
-  kAtan2DoubleJet,
-  kHypot,
-  kHypot3,
-  kFmax,
-  kFmin,
-  kFdim,
-  kCopysign,
-  kFma,
-  kDivide,
-  kDoubleOverJet,
-  kCompoundAssignment,
-  kMixedArithmetic,
-  kCount
-};
-
-// φ(u(x), w(x)) for smooth u, w in (0.2, 0.6) with non-trivial Hessians, so
-// that each case exercises both terms of the chain rule. Functions are called
-// qualified with ceres::, as Ceres users may write them.
-struct MathFunctor {
-  template <typename T>
-  bool operator()(const T* x, T* c) const {
-    const T u = 0.3 + 0.1 * x[0] + 0.05 * x[0] * x[1];
-    const T w = 0.45 - 0.05 * x[1] * x[1] + 0.02 * x[0];
-    switch (which) {
-      case Math::kSqrt:
-        c[0] = ceres::sqrt(u);
-        break;
-      case Math::kCbrt:
-        c[0] = ceres::cbrt(u);
-        break;
-      case Math::kExp:
-        c[0] = ceres::exp(u);
-        break;
-      case Math::kExpm1:
-        c[0] = ceres::expm1(u);
-        break;
-      case Math::kExp2:
-        c[0] = ceres::exp2(u);
-        break;
-      case Math::kLog:
-        c[0] = ceres::log(u);
-        break;
-      case Math::kLog10:
-        c[0] = ceres::log10(u);
-        break;
-      case Math::kLog2:
-        c[0] = ceres::log2(u);
-        break;
-      case Math::kLog1p:
-        c[0] = ceres::log1p(u);
-        break;
-      case Math::kSin:
-        c[0] = ceres::sin(u);
-        break;
-      case Math::kCos:
-        c[0] = ceres::cos(u);
-        break;
-      case Math::kTan:
-        c[0] = ceres::tan(u);
-        break;
-      case Math::kAsin:
-        c[0] = ceres::asin(u);
-        break;
-      case Math::kAcos:
-        c[0] = ceres::acos(u);
-        break;
-      case Math::kAtan:
-        c[0] = ceres::atan(u);
-        break;
-      case Math::kSinh:
-        c[0] = ceres::sinh(u);
-        break;
-      case Math::kCosh:
-        c[0] = ceres::cosh(u);
-        break;
-      case Math::kTanh:
-        c[0] = ceres::tanh(u);
-        break;
-      case Math::kErf:
-        c[0] = ceres::erf(u);
-        break;
-      case Math::kErfc:
-        c[0] = ceres::erfc(u);
-        break;
-      case Math::kNorm:
-        c[0] = ceres::norm(u);
-        break;
-      case Math::kAbs:
-        c[0] = ceres::abs(u - 1.0);
-        break;
-      case Math::kBesselJ0:
-        c[0] = ceres::BesselJ0(T(4.0) * u);
-        break;
-      case Math::kBesselJ1:
-        c[0] = ceres::BesselJ1(T(4.0) * u);
-        break;
-      case Math::kBesselJn:
-        c[0] = ceres::BesselJn(3, T(4.0) * u);
-        break;
-      case Math::kPowJetDouble:
-        c[0] = ceres::pow(u, 2.5);
-        break;
-      case Math::kPowJetTwo:
-        c[0] = ceres::pow(u, 2.0);
-        break;
-      case Math::kPowDoubleJet:
-        c[0] = ceres::pow(2.5, u);
-        break;
-      case Math::kPowJetJet:
-        c[0] = ceres::pow(u, w);
-        break;
-      case Math::kAtan2:
-        c[0] = ceres::atan2(u, w - 0.8);
-        break;
-      case Math::kAtan2JetDouble:
-        c[0] = ceres::atan2(u, T(-0.7));
-        break;
-      case Math::kAtan2DoubleJet:
-        c[0] = ceres::atan2(T(0.7), u);
-        break;
-      case Math::kHypot:
-        c[0] = ceres::hypot(u, w);
-        break;
-      case Math::kHypot3:
-        c[0] = ceres::hypot(u, w, u * w);
-        break;
-      case Math::kFmax:
-        c[0] = ceres::fmax(u * u, w);
-        break;
-      case Math::kFmin:
-        c[0] = ceres::fmin(u * u, w);
-        break;
-      case Math::kFdim:
-        c[0] = ceres::fdim(w, u * u);
-        break;
-      case Math::kCopysign:
-        c[0] = ceres::copysign(u * w, T(-1.0));
-        break;
-      case Math::kFma:
-        c[0] = ceres::fma(u, w, u * u);
-        break;
-      case Math::kDivide:
-        c[0] = u / w;
-        break;
-      case Math::kDoubleOverJet:
-        c[0] = 2.0 / u - u / 3.0;
-        break;
-      case Math::kCompoundAssignment: {
-        T r = u;
-        r *= w;
-        r /= u + 1.0;
-        r += w;
-        r -= 0.5 * u;
-        r *= 3.0;
-        r /= 2.0;
-        c[0] = r;
-        break;
-      }
-      case Math::kMixedArithmetic:
-        c[0] = (1.0 - u) * (w + 2.0) - (u - 3.0) / 4.0 + (-u) * (+w);
-        break;
-      case Math::kCount:
-        return false;
-    }
-    return true;
-  }
-  Math which;
-};
 
 class MathFunctionTest : public ::testing::TestWithParam<int> {};
 

@@ -46,6 +46,9 @@ Solver::Summary FilledSummary() {
   summary.num_inequality_constraints = 5;
   summary.num_bound_constraints = 2;
   summary.hessian_approximation = HessianApproximation::GAUSS_NEWTON;
+  summary.num_exact_hessian_blocks = 0;
+  summary.num_finite_difference_hessian_blocks = 0;
+  summary.num_gauss_newton_hessian_blocks = 9;
   summary.linear_solver_type_given = LinearSolverType::AUTO;
   summary.linear_solver_type_used = LinearSolverType::DENSE_LDLT;
   summary.num_threads_given = 4;
@@ -105,6 +108,9 @@ TEST(Summary, FullReportOfFilledSummary) {
 
   EXPECT_THAT(full,
               ContainsRegex(Row("Hessian approximation", "GAUSS_NEWTON")));
+  EXPECT_THAT(full, ContainsRegex(Row("  Exact block Hessians", "0")));
+  EXPECT_THAT(full, ContainsRegex(Row("  Finite-difference Hessians", "0")));
+  EXPECT_THAT(full, ContainsRegex(Row("  Gauss-Newton blocks", "9")));
   EXPECT_THAT(full, ContainsRegex(Row(" ", "Given +Used")));
   EXPECT_THAT(full, ContainsRegex(Row("Linear solver", "AUTO +DENSE_LDLT")));
   EXPECT_THAT(full, ContainsRegex(Row("Threads", "4 +3")));
@@ -158,7 +164,7 @@ TEST(Summary, FullReportColumnsAreAligned) {
   }
   EXPECT_EQ(
       rows,
-      33);  // 11 problem, 4 minimizer, 3 cost, 4 norms, 6 counts, 5 times.
+      36);  // 11 problem, 7 minimizer, 3 cost, 4 norms, 6 counts, 5 times.
 }
 
 TEST(Summary, FailureDuringPreprocessingShowsSizesButNoCosts) {

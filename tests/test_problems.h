@@ -6,6 +6,7 @@
 #define PROXNLP_TESTS_TEST_PROBLEMS_H_
 
 #include <algorithm>
+#include <vector>
 
 #include "Eigen/Core"
 #include "Eigen/Geometry"
@@ -141,6 +142,33 @@ struct RelativePoseError {
   Eigen::Quaterniond q_ab_measured;
   Eigen::Matrix<double, 6, 6> sqrt_information;
 };
+
+// A relative-pose error with a full upper-triangular information factor,
+// and a point (p_a, q_a, p_b, q_b) away from its minimum, for derivative
+// tests.
+inline RelativePoseError ExampleRelativePoseError() {
+  Eigen::Matrix<double, 6, 6> sqrt_information;
+  for (int i = 0; i < 6; ++i) {
+    for (int j = 0; j < 6; ++j) {
+      sqrt_information(i, j) =
+          (i == j) ? 2.0 + 0.5 * i : (j > i ? 0.1 * (i + j) : 0.0);
+    }
+  }
+  return RelativePoseError(Eigen::Vector3d(1.0, -0.5, 0.25),
+                           Eigen::Quaterniond(0.9, 0.1, -0.3, 0.2).normalized(),
+                           sqrt_information);
+}
+
+inline std::vector<std::vector<double>> ExamplePosePair() {
+  const Eigen::Quaterniond q_a =
+      Eigen::Quaterniond(0.8, 0.2, 0.1, -0.4).normalized();
+  const Eigen::Quaterniond q_b =
+      Eigen::Quaterniond(0.7, -0.3, 0.4, 0.1).normalized();
+  return {{0.1, 0.2, -0.3},
+          {q_a.x(), q_a.y(), q_a.z(), q_a.w()},
+          {1.2, -0.4, 0.3},
+          {q_b.x(), q_b.y(), q_b.z(), q_b.w()}};
+}
 
 }  // namespace proxnlp::testing
 

@@ -84,6 +84,12 @@ DEFINE_double(proxnlp_function_tolerance, 1e-6,
               "proxnlp function_tolerance: on the unconstrained problems and "
               "parking-garage's height bounds the same stopping rule as "
               "Ceres's (0 disables it; sphere2500's equalities ignore it).");
+DEFINE_string(proxnlp_hessian, "GAUSS_NEWTON",
+              "proxnlp hessian_approximation: GAUSS_NEWTON or EXACT.");
+DEFINE_bool(proxnlp_finite_difference_residual_hessians, false,
+            "With --proxnlp_hessian=EXACT: the residual blocks' second-order "
+            "terms by finite differences of their Jacobians "
+            "(expert.finite_difference_residual_hessians).");
 DEFINE_bool(progress, false, "Print the solvers' per-iteration output.");
 DEFINE_bool(skip_ceres, false, "Constrained mode: skip the Ceres reference.");
 DEFINE_bool(skip_ipopt, false, "Constrained mode: skip IPOPT.");
@@ -144,7 +150,11 @@ void RunCeres(ceres::Problem* problem, SolveRecord* record) {
 
 Solver::Options ProxnlpOptions() {
   Solver::Options options;
-  options.hessian_approximation = HessianApproximation::GAUSS_NEWTON;
+  options.hessian_approximation = FLAGS_proxnlp_hessian == "EXACT"
+                                      ? HessianApproximation::EXACT
+                                      : HessianApproximation::GAUSS_NEWTON;
+  options.expert.finite_difference_residual_hessians =
+      FLAGS_proxnlp_finite_difference_residual_hessians;
   ParseLinearSolver(FLAGS_proxnlp_linear_solver, &options.linear_solver_type);
   options.max_num_iterations = FLAGS_max_num_iterations;
   options.max_solver_time_in_seconds = FLAGS_time_limit;

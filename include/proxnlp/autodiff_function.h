@@ -16,7 +16,7 @@
 #include "ceres/internal/variadic_evaluate.h"
 #include "ceres/sized_cost_function.h"
 #include "ceres/types.h"
-#include "proxnlp/internal/second_order_jet.h"
+#include "proxnlp/internal/second_order_scalars.h"
 #include "proxnlp/second_order_function.h"
 
 namespace proxnlp {

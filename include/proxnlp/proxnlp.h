@@ -6,14 +6,15 @@
 
 /// \namespace proxnlp
 /// The public API: Problem and its constraint blocks, the ConstraintSets,
-/// AutoDiffFunction and SecondOrderFunction, Solver::Options,
-/// Solver::Summary and Solve.
+/// AutoDiffFunction, DynamicAutoDiffFunction and SecondOrderFunction,
+/// Solver::Options, Solver::Summary and Solve.
 
 #ifndef PROXNLP_PROXNLP_H_
 #define PROXNLP_PROXNLP_H_
 
 #include "proxnlp/autodiff_function.h"
 #include "proxnlp/constraint_set.h"
+#include "proxnlp/dynamic_autodiff_function.h"
 #include "proxnlp/iteration_callback.h"
 #include "proxnlp/problem.h"
 #include "proxnlp/se2_manifold.h"

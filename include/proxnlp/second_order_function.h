@@ -10,8 +10,10 @@ namespace proxnlp {
 /// also evaluate the weighted sum of its outputs' Hessians. The solver finds
 /// it with dynamic_cast and uses it for the exact Lagrangian Hessian
 /// (HessianApproximation::EXACT): objective terms contribute ∇²g, constraint
-/// blocks Σ_k λ_k ∇²c_k. AutoDiffFunction implements it; a hand-written
-/// function may too.
+/// blocks Σ_k λ_k ∇²c_k. AutoDiffFunction and DynamicAutoDiffFunction
+/// implement it; a hand-written function may too. For constraint blocks and
+/// objective terms whose function does not, the solver differences the
+/// function's Jacobians instead.
 class SecondOrderFunction {
  public:
   virtual ~SecondOrderFunction() = default;

@@ -67,6 +67,15 @@ struct Solver {
 
       // --- Newton step ------------------------------------------------------
 
+      /// With HessianApproximation::EXACT, residual blocks whose function is
+      /// not a SecondOrderFunction get their second-order term
+      /// Σ_k ρ′ r_k ∇²r_k by finite differences of their Jacobians, as
+      /// constraint blocks and objective terms always do, instead of
+      /// Gauss–Newton. Off by default: it costs two Jacobian evaluations per
+      /// parameter of the block per iteration, and on least-squares problems
+      /// Gauss–Newton is usually the better trade (see docs/algorithm.md,
+      /// "Second derivatives of any CostFunction").
+      bool finite_difference_residual_hessians = false;
       /// A Newton step longer than this × max(1, ‖x‖∞) is solved again with
       /// more regularisation (at least min_step_regularization, then ×10),
       /// which bends it towards steepest descent, like a trust region.
@@ -323,6 +332,25 @@ struct Solver {
 
     /// The Hessian approximation used.
     HessianApproximation hessian_approximation = HessianApproximation::EXACT;
+    /// Residual blocks, constraint blocks and objective terms (not parameter
+    /// bounds, which are linear) whose second-order term Σ_k w_k ∇²c_k
+    /// entered the Lagrangian Hessian exactly: the SecondOrderFunctions
+    /// (AutoDiffFunction, DynamicAutoDiffFunction, one's own) under EXACT.
+    /// 0 under GAUSS_NEWTON and BFGS.
+    int num_exact_hessian_blocks = -1;
+    /// Blocks whose second-order term came from finite differences of their
+    /// Jacobians: under EXACT, the constraint blocks and objective terms that
+    /// are not SecondOrderFunctions (NumericDiffCostFunction,
+    /// ceres::DynamicAutoDiffCostFunction, hand-written derivatives), and
+    /// such residual blocks with
+    /// Options::Expert::finite_difference_residual_hessians.
+    int num_finite_difference_hessian_blocks = -1;
+    /// Blocks without a second-order term: Gauss–Newton, JᵀJ for residual
+    /// blocks and no curvature for constraint blocks and objective terms.
+    /// Every block under GAUSS_NEWTON; the residual blocks that are not
+    /// SecondOrderFunctions under EXACT; 0 under BFGS, whose model stands
+    /// for the whole Hessian.
+    int num_gauss_newton_hessian_blocks = -1;
     /// Options::linear_solver_type as given.
     LinearSolverType linear_solver_type_given = LinearSolverType::AUTO;
     /// The linear solver used (AUTO resolved).

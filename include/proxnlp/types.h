@@ -29,9 +29,12 @@ enum class HessianApproximation {
   /// JᵀJ (with Ceres's loss-function correction) for residual blocks;
   /// objective terms and constraints contribute no curvature.
   GAUSS_NEWTON,
-  /// Gauss–Newton for plain residual blocks plus the exact second-order terms
-  /// of every SecondOrderFunction: ∇²g for objective terms and Σ λ_k ∇²c_k for
-  /// constraint blocks.
+  /// The second-order terms of every block: ∇²g for objective terms and
+  /// Σ λ_k ∇²c_k for constraint blocks, exact for SecondOrderFunctions
+  /// (AutoDiffFunction, DynamicAutoDiffFunction) and by finite differences of
+  /// the Jacobians for any other ceres::CostFunction; residual blocks are
+  /// Gauss–Newton plus Σ ρ′ r_k ∇²r_k when they are SecondOrderFunctions
+  /// (see Solver::Options::Expert::finite_difference_residual_hessians).
   EXACT,
   /// Damped BFGS model of the whole Lagrangian Hessian. Dense (n×n): meant for
   /// small problems, and only with the dense linear solver.
