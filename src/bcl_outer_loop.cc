@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "inf_norm.h"
+
 namespace proxnlp::internal {
 
 BclOuterLoop::BclOuterLoop(const OuterLoopOptions& options,
@@ -30,7 +32,7 @@ BclOuterLoop::Outcome BclOuterLoop::Update(const ConstraintProjector& projector,
   Vector projected_shift;
   projector.Prox(c + mu * estimate, mu, &projected_shift);
   const Vector gap = c - projected_shift;
-  const double progress = gap.size() == 0 ? 0.0 : gap.lpNorm<Eigen::Infinity>();
+  const double progress = InfNorm(gap);
   const double previous_progress = last_progress_;
   last_progress_ = progress;
   if (progress <= eta_) {

@@ -2,15 +2,9 @@
 
 #include <algorithm>
 
+#include "inf_norm.h"
+
 namespace proxnlp::internal {
-namespace {
-
-double InfNorm(const Eigen::VectorXd& v) {
-  return v.size() == 0 ? 0.0 : v.lpNorm<Eigen::Infinity>();
-}
-
-}  // namespace
-
 KktResiduals ComputeKktResiduals(const Evaluator& evaluator,
                                  const ConstraintProjector& projector,
                                  const NlpScaling& scaling,

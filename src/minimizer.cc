@@ -9,6 +9,7 @@
 #include "bcl_outer_loop.h"
 #include "constraint_projector.h"
 #include "hard_bounds.h"
+#include "inf_norm.h"
 #include "infeasibility_detector.h"
 #include "kkt_residuals.h"
 #include "merit_function.h"
@@ -23,10 +24,6 @@ namespace {
 
 using Vector = Eigen::VectorXd;
 using SparseMatrix = Eigen::SparseMatrix<double>;
-
-double InfNorm(const Vector& v) {
-  return v.size() == 0 ? 0.0 : v.lpNorm<Eigen::Infinity>();
-}
 
 // A step of at most this × max(1, ‖x‖∞) counts as not moving x.
 constexpr double kStalledStepRatio =

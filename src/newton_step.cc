@@ -1,22 +1,14 @@
 #include "newton_step.h"
 
 #include <algorithm>
-#include <chrono>
+
+#include "inf_norm.h"
+#include "wall_time.h"
 
 namespace proxnlp::internal {
 namespace {
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
-
-double Now() {
-  return std::chrono::duration<double>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
-
-double InfNorm(const Eigen::VectorXd& v) {
-  return v.size() == 0 ? 0.0 : v.lpNorm<Eigen::Infinity>();
-}
 
 // Regularization memory (UpdateRegularizationFloor): after a step the line
 // search cut below kShortStepSize, the next Newton systems start from δ ≥
@@ -195,11 +187,11 @@ bool NewtonStep::SolveWithStepLimit(
       options_.max_step_to_iterate_ratio * std::max(1.0, InfNorm(iterate.x));
   for (;;) {
     std::string error;
-    const double start = Now();
+    const double start = WallTimeInSeconds();
     const bool solved =
         kkt_->Solve(system_.hessian(), jacobian, iterate.shifted.active,
                     subproblem.mu, r_x, r_lambda, dx, dlambda, stats, &error);
-    statistics_.time_in_seconds += Now() - start;
+    statistics_.time_in_seconds += WallTimeInSeconds() - start;
     statistics_.num_factorizations += stats->num_factorizations;
     if (!solved) {
       *failure = "Numerical breakdown in the linear solver: " + error;

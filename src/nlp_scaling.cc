@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "inf_norm.h"
+
 namespace proxnlp::internal {
 
 bool NlpScaling::MayApply(const NlpScalingOptions& options,
@@ -21,8 +23,7 @@ NlpScaling NlpScaling::Compute(const NlpScalingOptions& options,
 
   const double objective_max = options.objective_max_gradient;
   if (objective_max > 0.0 && !has_penalties) {
-    const double norm =
-        gradient.size() == 0 ? 0.0 : gradient.lpNorm<Eigen::Infinity>();
+    const double norm = InfNorm(gradient);
     if (norm > objective_max && std::isfinite(norm)) {
       scaling.objective_scale_ = objective_max / norm;
     }

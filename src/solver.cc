@@ -1,20 +1,14 @@
 #include "proxnlp/solver.h"
 
-#include <chrono>
 
 #include "minimizer.h"
 #include "preprocessor.h"
 #include "problem_impl.h"
 #include "program.h"
+#include "wall_time.h"
 
 namespace proxnlp {
 namespace {
-
-double Now() {
-  return std::chrono::duration<double>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
 
 // The solution and its multipliers into the user's blocks, or, when the
 // solve left nothing usable, the user's values back (iterates may have been
@@ -45,7 +39,7 @@ void WriteBack(const internal::PreprocessedProblem& preprocessed,
 void Solve(const Solver::Options& options, Problem* problem,
            Solver::Summary* summary) {
   if (summary == nullptr) return;
-  const double start = Now();
+  const double start = internal::WallTimeInSeconds();
   *summary = Solver::Summary();
   summary->hessian_approximation = options.hessian_approximation;
   summary->linear_solver_type_given = options.linear_solver_type;
@@ -53,7 +47,7 @@ void Solve(const Solver::Options& options, Problem* problem,
   auto fail = [&](const std::string& message) {
     summary->termination_type = TerminationType::FAILURE;
     summary->message = message;
-    summary->total_time_in_seconds = Now() - start;
+    summary->total_time_in_seconds = internal::WallTimeInSeconds() - start;
   };
   if (problem == nullptr) return fail("Problem is null.");
 
@@ -62,7 +56,7 @@ void Solve(const Solver::Options& options, Problem* problem,
   if (!internal::Preprocess(options, problem, &preprocessed, summary, &error)) {
     return fail(error);
   }
-  const double minimizer_start = Now();
+  const double minimizer_start = internal::WallTimeInSeconds();
   summary->preprocessor_time_in_seconds = minimizer_start - start;
 
   internal::MinimizerResult result;
@@ -71,11 +65,12 @@ void Solve(const Solver::Options& options, Problem* problem,
                      preprocessed.kkt_solver.get(), preprocessed.scaling,
                      preprocessed.x0, preprocessed.lambda0,
                      preprocessed.start_evaluated, start, summary, &result);
-  summary->minimizer_time_in_seconds = Now() - minimizer_start;
+  summary->minimizer_time_in_seconds =
+      internal::WallTimeInSeconds() - minimizer_start;
   summary->evaluation_time_in_seconds =
       preprocessed.evaluator->time_in_seconds();
   WriteBack(preprocessed, result, *summary);
-  summary->total_time_in_seconds = Now() - start;
+  summary->total_time_in_seconds = internal::WallTimeInSeconds() - start;
 }
 
 }  // namespace proxnlp

@@ -5,14 +5,11 @@
 #include <limits>
 #include <utility>
 
+#include "inf_norm.h"
 #include "line_search.h"
 
 namespace proxnlp::internal {
 namespace {
-
-double InfNorm(const Eigen::VectorXd& v) {
-  return v.size() == 0 ? 0.0 : v.lpNorm<Eigen::Infinity>();
-}
 
 // GMRES iterations of the second-order correction's solve: the system
 // factored for the step differs from this one at most in the rows the

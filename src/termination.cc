@@ -1,28 +1,19 @@
 #include "termination.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 
+#include "wall_time.h"
+
 namespace proxnlp::internal {
-namespace {
-
-double Now() {
-  return std::chrono::duration<double>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
-
-}  // namespace
-
 Termination::Termination(const TerminationOptions& options, double start_time)
     : options_(options),
       start_time_(start_time),
-      previous_iteration_end_(Now()) {}
+      previous_iteration_end_(WallTimeInSeconds()) {}
 
 const IterationSummary& Termination::Record(const IterateReport& report) {
-  const double now = Now();
+  const double now = WallTimeInSeconds();
   IterationSummary row;
   row.iteration = report.iteration;
   row.outer_iteration = report.outer_iteration;
