@@ -60,8 +60,9 @@ struct TerminationOptions {
   double max_solver_time_in_seconds = 1e9;
   double primal_tolerance = 1e-6;
   double dual_tolerance = 1e-6;
-  double function_tolerance = 0.0;
-  double parameter_tolerance = 0.0;
+  double function_tolerance = 1e-6;
+  double parameter_tolerance = 1e-8;
+  double gradient_tolerance = 1e-10;
   bool progress_to_stdout = false;
   std::vector<IterationCallback*> callbacks;
 };

@@ -26,6 +26,9 @@ struct StepInfo {
   // The merit and F at the iterate minus those at the accepted point.
   double merit_decrease = 0.0;
   double cost_decrease = 0.0;
+  // The merit's slope along the step at its start (≤ 0 for a descent
+  // step): twice the decrease the Newton model predicts for the full step.
+  double merit_slope = 0.0;
 };
 
 // Counts and time of the linear solves, for the Summary.

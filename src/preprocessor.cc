@@ -128,6 +128,7 @@ MinimizerOptions TranslateMinimizerOptions(const Solver::Options& options,
   termination.dual_tolerance = options.dual_tolerance;
   termination.function_tolerance = options.function_tolerance;
   termination.parameter_tolerance = options.parameter_tolerance;
+  termination.gradient_tolerance = options.gradient_tolerance;
   termination.progress_to_stdout = options.minimizer_progress_to_stdout;
   termination.callbacks = options.callbacks;
 

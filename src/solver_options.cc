@@ -117,6 +117,8 @@ bool Solver::Options::IsValid(std::string* error) const {
   check.Finite("function_tolerance", function_tolerance);
   check.NonNegative("parameter_tolerance", parameter_tolerance);
   check.Finite("parameter_tolerance", parameter_tolerance);
+  check.NonNegative("gradient_tolerance", gradient_tolerance);
+  check.Finite("gradient_tolerance", gradient_tolerance);
 
   // Newton step.
   check.Require(IsKnown(hessian_approximation),

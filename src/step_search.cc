@@ -175,6 +175,7 @@ bool StepSearch::Search(const NewtonStep& newton, const Subproblem& subproblem,
   step->step_norm = InfNorm(path_step(search.step_size));
   step->merit_decrease = merit0 - trial_merit;
   step->cost_decrease = cost0 - trial_cost;
+  step->merit_slope = directional_derivative;
   return true;
 }
 

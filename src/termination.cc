@@ -31,6 +31,7 @@ const IterationSummary& Termination::Record(const IterateReport& report) {
   previous_iteration_end_ = now;
   last_complementarity_ = report.kkt.complementarity;
   last_x_norm_ = report.x_norm;
+  last_merit_slope_ = report.step.merit_slope;
   const bool rounding_step =
       row.iteration > 0 &&
       row.step_norm <= kRoundingStepRatio * std::max(1.0, report.x_norm);
@@ -87,16 +88,26 @@ bool Termination::Converged(double scaled_cost, bool ceres_tests_apply) {
   const double change = std::abs(previous_scaled_cost_ - scaled_cost);
   const double previous = previous_scaled_cost_;
   previous_scaled_cost_ = scaled_cost;
+  // The Newton model's decrease for the full step is half the slope: a
+  // cost that barely moved while the model promised more is a flat region
+  // or a poor model, not a minimum.
+  const double predicted = 0.5 * std::abs(last_merit_slope_);
+  const double function_bound =
+      options_.function_tolerance * std::abs(previous);
   std::string message;
   if (within(1.0)) {
     message = "Primal and dual infeasibility below tolerance.";
+  } else if (ceres_tests_apply && row.iteration > 0 &&
+             row.dual_infeasibility <= options_.gradient_tolerance) {
+    message = "Gradient tolerance reached: |gradient| = " +
+              Format(row.dual_infeasibility) + " <= gradient_tolerance.";
   } else if (ceres_tests_apply && full_step &&
-             options_.function_tolerance > 0.0 &&
-             change <= options_.function_tolerance * std::abs(previous)) {
+             options_.function_tolerance > 0.0 && change <= function_bound &&
+             predicted <= function_bound) {
     const double relative = previous == 0.0 ? 0.0 : change / std::abs(previous);
     message = "Function tolerance reached: |cost change| / |cost| = " +
               Format(relative) + " <= function_tolerance.";
-  } else if (ceres_tests_apply && full_step &&
+  } else if (ceres_tests_apply && full_step && row.regularization == 0.0 &&
              options_.parameter_tolerance > 0.0 &&
              row.step_norm <= (last_x_norm_ + options_.parameter_tolerance) *
                                   options_.parameter_tolerance) {

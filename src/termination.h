@@ -48,10 +48,12 @@ class Termination {
 
   // True, after ending with CONVERGENCE, when the last recorded iterate
   // meets the tolerances; or, where `ceres_tests_apply` (no
-  // augmented-Lagrangian row: the cost is the merit), when the full step
+  // augmented-Lagrangian row: the cost is the merit), as ceres::Solve
+  // decides: the gradient is within gradient_tolerance, or the full step
   // that led to it changed the (scaled) cost by at most function_tolerance
-  // of it or x by at most (‖x‖∞ + parameter_tolerance) parameter_tolerance,
-  // as ceres::Solve decides; or when the steps have stopped moving x beyond
+  // of it (and the Newton model predicted no more), or, unregularised,
+  // moved x by at most (‖x‖∞ + parameter_tolerance) parameter_tolerance;
+  // or when the steps have stopped moving x beyond
   // rounding for kRoundingLevelIterations iterations and the KKT residuals
   // are within kNearToleranceFactor of the tolerances. The callbacks see
   // the converged iterate too; there is nothing left for their answer to
@@ -103,6 +105,8 @@ class Termination {
   // Consecutive iterates reached by a step at the rounding level.
   int rounding_level_iterations_ = 0;
   double last_x_norm_ = 0.0;
+  // The merit's slope along the step that led to the last iterate.
+  double last_merit_slope_ = 0.0;
   bool ended_ = false;
   TerminationType type_ = TerminationType::FAILURE;
   std::string message_;

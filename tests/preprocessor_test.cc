@@ -139,6 +139,7 @@ TEST(TranslateMinimizerOptions, EveryFieldLandsInItsPlace) {
   o.primal_tolerance = 1e-7;
   o.dual_tolerance = 2e-7;
   o.function_tolerance = 1e-9;
+  o.gradient_tolerance = 1e-11;
   o.hessian_approximation = HessianApproximation::BFGS;
   o.hard_parameter_bounds = false;
   o.mu_init = 0.5;
@@ -210,6 +211,7 @@ TEST(TranslateMinimizerOptions, EveryFieldLandsInItsPlace) {
   EXPECT_EQ(termination.primal_tolerance, 1e-7);
   EXPECT_EQ(termination.dual_tolerance, 2e-7);
   EXPECT_EQ(termination.function_tolerance, 1e-9);
+  EXPECT_EQ(termination.gradient_tolerance, 1e-11);
   EXPECT_TRUE(termination.progress_to_stdout);
   EXPECT_EQ(termination.callbacks,
             std::vector<IterationCallback*>({&callback}));

@@ -234,13 +234,15 @@ TEST(Termination, ParameterToleranceLikeCeres) {
   options.primal_tolerance = 1e-12;
   options.dual_tolerance = 1e-12;
   options.parameter_tolerance = 1e-8;
-  auto ends = [&](double step_norm, double step_size, bool apply) {
+  auto ends = [&](double step_norm, double step_size, bool apply,
+                  double regularization = 0.0) {
     Termination termination(options, Now());
     termination.Record(Report(0, 2.0, 0.0, 1.0, 0.0));
     EXPECT_FALSE(termination.Converged(2.0, apply));
     IterateReport report = Report(1, 1.0, 0.0, 1e-3, 0.0, step_size);
     report.x_norm = 10.0;
     report.step.step_norm = step_norm;
+    report.step.regularization = regularization;
     termination.Record(report);
     const bool converged = termination.Converged(1.0, apply);
     if (converged) {
@@ -253,6 +255,50 @@ TEST(Termination, ParameterToleranceLikeCeres) {
   EXPECT_FALSE(ends(2e-7, 1.0, true));
   EXPECT_FALSE(ends(1e-7, 0.5, true));   // a cut step
   EXPECT_FALSE(ends(1e-7, 1.0, false));  // augmented-Lagrangian rows
+  // A step the inertia correction shortened says nothing about x*.
+  EXPECT_FALSE(ends(1e-7, 1.0, true, 1e-4));
+}
+
+// The function tolerance also asks the Newton model: a full step that
+// barely changed the cost while the model predicted a decrease (half the
+// merit's slope) larger than the tolerance does not end the solve.
+TEST(Termination, FunctionToleranceNeedsTheModelToAgree) {
+  TerminationOptions options;
+  options.function_tolerance = 1e-3;
+  auto converged = [&](double merit_slope) {
+    Termination termination(options, Now());
+    termination.Record(Report(0, 10.0, 0.0, 1.0, 0.0));
+    EXPECT_FALSE(termination.Converged(10.0, true));
+    IterateReport report = Report(1, 10.005, 0.0, 1.0, 0.0);
+    report.step.merit_slope = merit_slope;
+    termination.Record(report);
+    return termination.Converged(10.005, true);
+  };
+  // The bound is 1e-3 · 10 = 1e-2; the model predicts |slope| / 2.
+  EXPECT_TRUE(converged(-0.019));
+  EXPECT_FALSE(converged(-0.021));
+}
+
+// Ceres's gradient tolerance: where the Ceres tests apply, a gradient at
+// most gradient_tolerance ends the solve though dual_tolerance is tighter.
+TEST(Termination, GradientToleranceLikeCeres) {
+  TerminationOptions options;
+  options.dual_tolerance = 1e-12;
+  options.gradient_tolerance = 1e-10;
+  auto converged = [&](double dual, bool apply) {
+    Termination termination(options, Now());
+    termination.Record(Report(0, 10.0, 0.0, 1.0, 0.0));
+    EXPECT_FALSE(termination.Converged(10.0, apply));
+    termination.Record(Report(1, 5.0, 0.0, dual, 0.0, 0.5));
+    const bool result = termination.Converged(5.0, apply);
+    if (result) {
+      EXPECT_THAT(termination.message(), HasSubstr("Gradient tolerance"));
+    }
+    return result;
+  };
+  EXPECT_TRUE(converged(1e-10, true));
+  EXPECT_FALSE(converged(2e-10, true));
+  EXPECT_FALSE(converged(1e-10, false));  // augmented-Lagrangian rows
 }
 
 // Steps that no longer move x: CONVERGENCE after kRoundingLevelIterations of

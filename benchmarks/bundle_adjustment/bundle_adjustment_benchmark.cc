@@ -63,9 +63,10 @@ DEFINE_string(hessian, "EXACT",
               "proxnlp HessianApproximation: EXACT or GAUSS_NEWTON.");
 DEFINE_int32(max_num_iterations, 500, "Iteration limit of both solvers.");
 DEFINE_double(ceres_function_tolerance, 1e-6, "Ceres function_tolerance.");
-DEFINE_double(proxnlp_function_tolerance, 0.0,
-              "proxnlp function_tolerance (unconstrained solve only; 0, "
-              "proxnlp's default, stops on the dual tolerance alone).");
+DEFINE_double(proxnlp_function_tolerance, 1e-6,
+              "proxnlp function_tolerance (unconstrained solve only; 1e-6 is "
+              "the default of Solver::Options and Ceres's; 0 stops on the "
+              "dual tolerance alone).");
 DEFINE_double(primal_tolerance, 1e-6,
               "proxnlp primal tolerance (|baseline error|, scene units).");
 DEFINE_double(dual_tolerance, 1e-4,
@@ -76,6 +77,16 @@ DEFINE_bool(second_order_residuals, false,
             "proxnlp's reprojection residuals are proxnlp::AutoDiffFunctions, "
             "so that EXACT also has their curvature ρ′ Σ r_k ∇²r_k (Ceres "
             "keeps ceres::AutoDiffCostFunction).");
+DEFINE_bool(finite_difference_residual_hessians, false,
+            "With --hessian=EXACT: Solver::Options::Expert::"
+            "finite_difference_residual_hessians, the curvature ρ′ Σ r_k "
+            "∇²r_k of the ceres::AutoDiffCostFunction residuals by "
+            "differences of their Jacobians.");
+DEFINE_double(mu_init, proxnlp::Solver::Options().mu_init,
+              "proxnlp Solver::Options::mu_init.");
+DEFINE_double(objective_scaling_max_gradient,
+              proxnlp::Solver::Options().expert.objective_scaling_max_gradient,
+              "proxnlp Solver::Options::Expert::objective_scaling_max_gradient.");
 DEFINE_bool(progress, false, "Print the solvers' per-iteration output.");
 
 namespace proxnlp::benchmarks {
@@ -375,6 +386,11 @@ Result SolveWithProxnlp(Scene* scene, bool constrained, double true_baseline) {
   options.primal_tolerance = FLAGS_primal_tolerance;
   options.dual_tolerance = FLAGS_dual_tolerance;
   options.function_tolerance = FLAGS_proxnlp_function_tolerance;
+  options.expert.finite_difference_residual_hessians =
+      FLAGS_finite_difference_residual_hessians;
+  options.mu_init = FLAGS_mu_init;
+  options.expert.objective_scaling_max_gradient =
+      FLAGS_objective_scaling_max_gradient;
   options.minimizer_progress_to_stdout = FLAGS_progress;
   Solver::Summary summary;
   Solve(options, &problem, &summary);

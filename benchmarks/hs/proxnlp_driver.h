@@ -15,13 +15,19 @@
 
 namespace proxnlp_hs {
 
-// The options of the comparison: exact Hessian, both tolerances 1e-8, and
-// IPOPT's iteration limit.
+// The options of the comparison: exact Hessian, both tolerances 1e-8,
+// IPOPT's iteration limit, and IPOPT's stopping test, the KKT test alone:
+// Ceres's function, parameter and gradient tests are off. (With Ceres's
+// defaults, TP 25 stops at its start, where the cost is flat to 1e-13 and
+// the gradient is 2e-8, as ceres::Solve would.)
 inline proxnlp::Solver::Options BenchmarkProxnlpOptions() {
   proxnlp::Solver::Options options;
   options.hessian_approximation = proxnlp::HessianApproximation::EXACT;
   options.primal_tolerance = 1e-8;
   options.dual_tolerance = 1e-8;
+  options.function_tolerance = 0.0;
+  options.parameter_tolerance = 0.0;
+  options.gradient_tolerance = 0.0;
   options.max_num_iterations = 3000;
   return options;
 }

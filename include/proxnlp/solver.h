@@ -174,19 +174,24 @@ struct Solver {
     /// rows (no constraint blocks; parameter bounds allowed when
     /// hard_parameter_bounds is on): converged when a full Newton step
     /// changes the cost by at most this fraction of it, |ΔF| ≤
-    /// function_tolerance · |F|, as ceres::Solve decides (Ceres's default is
-    /// 1e-6). 0 (the default) disables it: with Ceres's default, a full
-    /// projected step in a flat region of a bound-constrained problem (HS
-    /// TP 25) stops the solve far from its solution. Ignored with constraint
-    /// blocks or with bounds as augmented-Lagrangian rows, where the
-    /// iterates may be infeasible and a stalled objective does not imply a
-    /// KKT point.
-    double function_tolerance = 0.0;
+    /// function_tolerance · |F|, as ceres::Solve decides, with Ceres's
+    /// default. One guard: the Newton model must predict as little, so that
+    /// a step across a flat region (HS TP 25, where the cost barely moves
+    /// though the minimum is far) does not end the solve. Ignored with
+    /// constraint blocks or with bounds as augmented-Lagrangian rows, where
+    /// the iterates may be infeasible and a stalled objective does not
+    /// imply a KKT point. 0 disables it.
+    double function_tolerance = 1e-6;
     /// Ceres's parameter tolerance, where function_tolerance applies:
-    /// converged when a full step moves x by at most (‖x‖∞ +
-    /// parameter_tolerance) · parameter_tolerance (∞-norms, in tangent
-    /// space; Ceres's default is 1e-8). 0 (the default) disables it.
-    double parameter_tolerance = 0.0;
+    /// converged when a full, unregularised Newton step moves x by at most
+    /// (‖x‖∞ + parameter_tolerance) · parameter_tolerance (∞-norms, in
+    /// tangent space), with Ceres's default. 0 disables it.
+    double parameter_tolerance = 1e-8;
+    /// Ceres's gradient tolerance, where function_tolerance applies:
+    /// converged when the ∞-norm of the (projected) gradient is at most
+    /// this, with Ceres's default. It matters only below dual_tolerance,
+    /// which is the same test for every problem.
+    double gradient_tolerance = 1e-10;
 
     // --- Newton step -------------------------------------------------------
 
