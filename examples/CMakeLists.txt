@@ -11,12 +11,16 @@ foreach(example hello_constraint hs071)
 endforeach()
 
 foreach(example pose_graph_sphere se2_barycenter double_pendulum ur10_reach
-                humanoid_pose quadruped_contact)
+                humanoid_pose quadruped_contact mpc_unicycle)
   add_executable(${example} ${example}.cc)
   target_link_libraries(${example} PRIVATE proxnlp gflags)
 endforeach()
 # double_pendulum reuses the swing-up model of the trajectory benchmark.
 target_include_directories(double_pendulum PRIVATE
+  ${PROJECT_SOURCE_DIR}/benchmarks)
+# mpc_unicycle reuses the model and the problem of the MPC benchmark
+# (benchmarks/mpc/unicycle_model.h, unicycle_mpc_problem.h).
+target_include_directories(mpc_unicycle PRIVATE
   ${PROJECT_SOURCE_DIR}/benchmarks)
 
 # pose_graph_sphere: a synthetic graph of 300 poses (the default has 1000).
@@ -44,3 +48,7 @@ add_test(NAME example_quadruped_contact COMMAND quadruped_contact)
 # (docs/example_quadruped_contact.md): a regression case for the solver.
 add_test(NAME example_quadruped_contact_slippery
   COMMAND quadruped_contact --friction=0.2 --max_num_iterations=1000)
+
+# The unicycle MPC: 100 warm-started re-solves in closed loop, checked
+# (docs/example_mpc_unicycle.md).
+add_test(NAME example_mpc_unicycle COMMAND mpc_unicycle --quiet)
