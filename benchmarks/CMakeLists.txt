@@ -54,3 +54,6 @@ add_subdirectory(common)
 add_subdirectory(pose_graph)
 add_subdirectory(trajectory)
 add_subdirectory(bundle_adjustment)
+# Real-time re-solves: the unicycle MPC in closed loop, and HS71 and a dense
+# QP against IPOPT.
+add_subdirectory(mpc)
