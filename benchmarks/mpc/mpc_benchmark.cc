@@ -7,7 +7,9 @@
 // and multipliers, shifted), warm with another initial μ, cold on a Problem
 // built for the tick, and once more right after the warm solve (0 iterations
 // expected: the per-solve overhead). Per run: the median and the maximum
-// over the ticks; the tables give the median over the runs of each.
+// over the ticks; the tables give the median over the runs of each. A
+// linear solver gets --runs runs, or fewer when they exceed
+// --linear_solver_budget_seconds.
 //
 // Part 2, small problems (small_problem_benchmark.h): HS71 and a seeded
 // dense equality QP (n = 50, m = 10), each solved --repetitions times from
@@ -34,6 +36,11 @@ DEFINE_int32(runs, 3, "Closed-loop runs per linear solver (0: no MPC part).");
 DEFINE_string(linear_solvers, "SPARSE_CHOLESKY,DENSE_LDLT",
               "Comma-separated linear solvers of the MPC part (AUTO, "
               "DENSE_LDLT, SPARSE_LDLT, SPARSE_CHOLESKY).");
+DEFINE_double(linear_solver_budget_seconds, 10.0,
+              "No further run of a linear solver is started after this much "
+              "wall time on it (one run at least), which bounds the "
+              "program's time: a DENSE_LDLT run takes several times longer "
+              "than a SPARSE_CHOLESKY run.");
 DEFINE_int32(num_ticks, 100, "Control ticks per closed loop.");
 DEFINE_int32(num_intervals, 30, "Intervals of the MPC horizon.");
 DEFINE_double(mpc_tolerance, 1e-6,
@@ -169,8 +176,8 @@ void RunMpcPart() {
         "## Unicycle MPC\n\n"
         "%d intervals (dt = %.2f s), %d variables, %d constraint outputs "
         "(%d dynamics equalities, %d obstacle inequalities, %d control-change "
-        "box rows) and %d parameter bounds; %d closed-loop ticks, %d run(s) "
-        "per linear solver; tolerance %g, exact Hessians, %s time.\n",
+        "box rows) and %d parameter bounds; %d closed-loop ticks, up to %d "
+        "runs per linear solver; tolerance %g, exact Hessians, %s time.\n",
         n, options.scenario.limits.time_step, 5 * n,
         sizes.problem()->NumConstraints(), 3 * n, n, 2 * n, 4 * n,
         FLAGS_num_ticks, FLAGS_runs, FLAGS_mpc_tolerance,
@@ -186,7 +193,12 @@ void RunMpcPart() {
     }
     options.solver_options.linear_solver_type = type;
     std::vector<ClosedLoopRun> runs;
-    for (int r = 0; r < FLAGS_runs; ++r) runs.push_back(RunClosedLoop(options));
+    const double start = ClockSeconds(/*wall_clock=*/true);
+    while (static_cast<int>(runs.size()) < FLAGS_runs &&
+           (runs.empty() || ClockSeconds(true) - start <
+                                FLAGS_linear_solver_budget_seconds)) {
+      runs.push_back(RunClosedLoop(options));
+    }
     auto collect = [&runs](SolveSamples ClosedLoopRun::*member) {
       std::vector<const SolveSamples*> samples;
       for (const ClosedLoopRun& run : runs) samples.push_back(&(run.*member));
@@ -199,14 +211,15 @@ void RunMpcPart() {
     const ModeStatistics small_mu = collect(&ClosedLoopRun::warm_small_mu);
     const ClosedLoopRun& first = runs.front();
     std::printf(
-        "\n### %s\n\nClosed loop: final distance to the target %.2e m, "
+        "\n### %s\n\n%d run(s). Closed loop: final distance to the target %.2e m, "
         "largest violation of a warm solution %.1e, largest |u0(cold) - "
         "u0(warm)| %.1e (tick %d; %d ticks above 1e-3).\n\n"
         "| solve | median ms | max ms | median iterations | max iterations "
         "| Summary total, median ms | of which preprocessor, ms | not "
         "converged |\n"
         "|---|---:|---:|---:|---:|---:|---:|---:|\n",
-        name.c_str(), first.final_distance, first.max_violation,
+        name.c_str(), static_cast<int>(runs.size()), first.final_distance,
+        first.max_violation,
         first.max_first_control_difference,
         first.max_first_control_difference_tick, first.num_disagreeing_ticks);
     PrintModeRow("cold", cold);
