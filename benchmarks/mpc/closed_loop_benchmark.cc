@@ -18,6 +18,7 @@ void TimedSolve(const Solver::Options& options, bool wall_clock, int tick,
   if (samples == nullptr) return;
   samples->seconds.push_back(seconds);
   samples->iterations.push_back(summary.num_iterations);
+  samples->factorizations.push_back(summary.num_factorizations);
   samples->summary_seconds.push_back(summary.total_time_in_seconds);
   samples->preprocessor_seconds.push_back(
       summary.preprocessor_time_in_seconds);

@@ -40,6 +40,8 @@ struct ClosedLoopOptions {
 struct SolveSamples {
   std::vector<double> seconds;
   std::vector<int> iterations;
+  // Summary::num_factorizations (inertia corrections included).
+  std::vector<int> factorizations;
   // The solver's own accounting: Summary::total_time_in_seconds and
   // Summary::preprocessor_time_in_seconds.
   std::vector<double> summary_seconds;

@@ -94,6 +94,9 @@ struct ModeStatistics {
   double median_iterations = NAN;
   double max_iterations = NAN;
   int max_iterations_tick = -1;
+  double max_factorizations = NAN;
+  // Factorisations per iteration over all the solves of the first run.
+  double factorizations_per_iteration = NAN;
   double summary_median_ms = NAN;
   double preprocessor_median_ms = NAN;
   int num_not_converged = 0;
@@ -122,6 +125,16 @@ ModeStatistics Summarise(const std::vector<const SolveSamples*>& runs) {
   const SolveSamples& first = *runs.front();
   stats.median_iterations = Median(first.iterations);
   stats.max_iterations = Max(first.iterations);
+  stats.max_factorizations = Max(first.factorizations);
+  double total_factorizations = 0.0, total_iterations = 0.0;
+  for (size_t i = 0; i < first.iterations.size(); ++i) {
+    total_factorizations += first.factorizations[i];
+    total_iterations += first.iterations[i];
+  }
+  if (total_iterations > 0) {
+    stats.factorizations_per_iteration =
+        total_factorizations / total_iterations;
+  }
   for (size_t i = 0; i < first.iterations.size(); ++i) {
     if (first.iterations[i] == stats.max_iterations) {
       stats.max_iterations_tick = first.ticks[i];
@@ -134,10 +147,12 @@ ModeStatistics Summarise(const std::vector<const SolveSamples*>& runs) {
 void PrintModeRow(const char* name, const ModeStatistics& s) {
   if (s.num_solves == 0) return;
   std::printf(
-      "| %s | %.3f | %.3f | %.0f | %.0f (tick %d) | %.3f | %.3f | %d of %d "
-      "|\n",
+      "| %s | %.3f | %.3f | %.0f | %.0f (tick %d) | %.0f | %.2f | %.3f | "
+      "%.3f | %d of %d |\n",
       name, s.median_ms, s.max_ms, s.median_iterations, s.max_iterations,
-      s.max_iterations_tick, s.summary_median_ms, s.preprocessor_median_ms,
+      s.max_iterations_tick, s.max_factorizations,
+      s.factorizations_per_iteration, s.summary_median_ms,
+      s.preprocessor_median_ms,
       s.num_not_converged, s.num_solves);
 }
 
@@ -215,9 +230,9 @@ void RunMpcPart() {
         "largest violation of a warm solution %.1e, largest |u0(cold) - "
         "u0(warm)| %.1e (tick %d; %d ticks above 1e-3).\n\n"
         "| solve | median ms | max ms | median iterations | max iterations "
-        "| Summary total, median ms | of which preprocessor, ms | not "
-        "converged |\n"
-        "|---|---:|---:|---:|---:|---:|---:|---:|\n",
+        "| max factorisations | factorisations per iteration | Summary "
+        "total, median ms | of which preprocessor, ms | not converged |\n"
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n",
         name.c_str(), static_cast<int>(runs.size()), first.final_distance,
         first.max_violation,
         first.max_first_control_difference,
