@@ -59,6 +59,9 @@ DEFINE_int32(repetitions, 2000,
 DEFINE_int32(qp_num_variables, 50, "n of the dense QP.");
 DEFINE_int32(qp_num_constraints, 10, "m of the dense QP.");
 DEFINE_uint32(qp_seed, 1, "Seed of the dense QP.");
+DEFINE_bool(full_reports, false,
+            "Print the FullReport of the last proxnlp solve of each small "
+            "problem.");
 DEFINE_bool(wall_clock, false, "Time with the wall clock, not CPU time.");
 
 namespace proxnlp::benchmarks {
@@ -295,6 +298,13 @@ void RunSmallProblemPart() {
         r.summary_total_us, r.evaluation_us,
         r.linear_solver_us, r.cost_error, r.max_violation, r.status.c_str(),
         r.num_failed);
+  }
+  if (FLAGS_full_reports) {
+    for (const SmallProblemResult& r : results) {
+      if (r.full_report.empty()) continue;
+      std::printf("\n%s, %s:\n\n```\n%s\n```\n", r.problem.c_str(),
+                  r.solver.c_str(), r.full_report.c_str());
+    }
   }
   std::printf("\n| problem | proxnlp / IPOPT, median time |\n|---|---:|\n");
   for (const SmallProblemResult& r : results) {

@@ -115,6 +115,7 @@ class ProxnlpHs71 final : public Contestant {
   void FillLastSolve(SmallProblemResult* result) override {
     result->iterations = summary_.num_iterations;
     result->status = ToString(summary_.termination_type);
+    result->full_report = summary_.FullReport();
     result->cost_error = Tp071::Objective(x_) - kHs71OptimalCost;
     result->max_violation = proxnlp_hs::MaxViolation<Tp071>(x_);
   }
@@ -150,6 +151,7 @@ class ProxnlpQp final : public Contestant {
   void FillLastSolve(SmallProblemResult* result) override {
     result->iterations = summary_.num_iterations;
     result->status = ToString(summary_.termination_type);
+    result->full_report = summary_.FullReport();
     result->cost_error = qp_->Cost(x_.data()) - qp_->optimal_cost;
     result->max_violation = qp_->MaxViolation(x_.data());
   }

@@ -43,6 +43,8 @@ struct SmallProblemResult {
   double evaluation_us = 0.0;
   double linear_solver_us = 0.0;
   double summary_total_us = 0.0;
+  // proxnlp only: the last solve's Summary::FullReport().
+  std::string full_report;
 };
 
 std::vector<SmallProblemResult> RunSmallProblems(
