@@ -35,7 +35,7 @@ bool DenseQpTnlp::get_starting_point(Index n, bool init_x, Number* x, bool,
   return true;
 }
 
-bool DenseQpTnlp::eval_f(Index n, const Number* x, bool, Number& f) {
+bool DenseQpTnlp::eval_f(Index, const Number* x, bool, Number& f) {
   f = qp_->Cost(x);
   return true;
 }
