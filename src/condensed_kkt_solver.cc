@@ -320,6 +320,14 @@ class CondensedKktSolver final : public KktSolver {
     return false;
   }
 
+  void StartSolve() override {
+    KktSolver::StartSolve();
+    condensed_.StartSolve();
+    if (full_ != nullptr) full_->StartSolve();
+    full_kkt_threshold_mu_ = 0.0;
+    last_solve_ = LastSolve::kNone;
+  }
+
   double last_factorization_regularization() const override {
     return last_solve_ == LastSolve::kFull
                ? full_->last_factorization_regularization()

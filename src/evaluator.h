@@ -69,6 +69,15 @@ class Evaluator {
 
   double time_in_seconds() const { return time_in_seconds_; }
 
+  // A new solve starts with this evaluator (built for an earlier one of
+  // the same structure): unscaled, without loss curvature, its clock at 0.
+  void StartSolve() {
+    time_in_seconds_ = 0.0;
+    objective_scale_ = 1.0;
+    loss_curvature_weight_ = 0.0;
+    constraint_scales_.resize(0);
+  }
+
   // From the next evaluation on, with EXACT, the curvature 2ρ''·JᵀrrᵀJ of
   // the residual blocks with a loss enters H with weight β ∈ [0, 1]
   // (robust_loss_hessian.h): 0, the default, is Ceres's corrected model,

@@ -157,6 +157,12 @@ class KktSolver {
     return previous_regularization_;
   }
 
+  // A new solve starts: what one Solve call carries to the next (the δ
+  // memory, the last factorisation, fallbacks chosen) is forgotten, while
+  // the pattern and the symbolic analysis are kept. A solver reused this
+  // way gives the steps of a new one.
+  virtual void StartSolve() { previous_regularization_ = 0.0; }
+
  protected:
   // The δ of the last successful Solve: the next one starts its search
   // from it.

@@ -48,6 +48,10 @@ class SparsityPattern {
 
 class KktSolverBase : public KktSolver {
  public:
+  void StartSolve() override {
+    KktSolver::StartSolve();
+    has_factorization_ = false;
+  }
   enum class SolveOutcome {
     kSolved,
     // The arguments failed ValidateKktSolveArguments or the pattern check.

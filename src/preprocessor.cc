@@ -167,7 +167,7 @@ bool Preprocess(const Solver::Options& options, Problem* problem,
     *error = "Invalid problem: " + reason;
     return false;
   }
-  Program& program = out->program;
+  Program program;
   if (!BuildProgram(problem, &program, &reason)) {
     *error = "Invalid problem: " + reason;
     return false;
@@ -187,38 +187,61 @@ bool Preprocess(const Solver::Options& options, Problem* problem,
   evaluator_options.num_threads = options.num_threads;
   evaluator_options.dense_hessian =
       options.hessian_approximation == HessianApproximation::BFGS;
-  out->evaluator = std::make_unique<Evaluator>(program, evaluator_options);
-  Evaluator& evaluator = *out->evaluator;
+  const KktSolverOptions kkt_options =
+      TranslateKktSolverOptions(options, out->linear_solver_type);
+  std::unique_ptr<SolveStructure>& kept =
+      ProblemAccess::Impl(*problem).solve_structure();
+  if (kept != nullptr &&
+      SameEvaluatorOptions(kept->evaluator_options, evaluator_options) &&
+      SameKktSolverOptions(kept->kkt_options, kkt_options) &&
+      kept->Serves(program)) {
+    kept->evaluator->StartSolve();
+    kept->kkt_solver->StartSolve();
+    out->structure_reused = true;
+    summary->structure_reused = true;
+  } else {
+    // Whatever was kept no longer serves; it goes before a new one is built.
+    kept.reset();
+    auto built = std::make_unique<SolveStructure>(std::move(program));
+    built->evaluator_options = evaluator_options;
+    built->kkt_options = kkt_options;
+    built->evaluator =
+        std::make_unique<Evaluator>(built->program, evaluator_options);
+    built->kkt_solver =
+        KktSolver::Create(kkt_options, built->evaluator->hessian(),
+                          built->evaluator->jacobian(), &reason);
+    if (built->kkt_solver == nullptr) {
+      *error = "Linear solver setup failed: " + reason;
+      return false;
+    }
+    kept = std::move(built);
+  }
+  out->structure = kept.get();
+  const Program& kept_program = kept->program;
+  Evaluator& evaluator = *kept->evaluator;
 
   // Start inside the parameter bounds (Euclidean variables), where the
   // functions are meant to be evaluated, hard or not.
-  out->user_state.resize(program.num_ambient);
-  GatherState(program, out->user_state.data());
+  out->user_state.resize(kept_program.num_ambient);
+  GatherState(kept_program, out->user_state.data());
   out->x0 = out->user_state;
-  BoundProjection(program).Project(&out->x0);
-  out->lambda0 = GatherMultipliers(program);
-  HardBounds(program, options.hard_parameter_bounds).ZeroRows(&out->lambda0);
-
-  out->kkt_solver = KktSolver::Create(
-      TranslateKktSolverOptions(options, out->linear_solver_type),
-      evaluator.hessian(), evaluator.jacobian(), &reason);
-  if (out->kkt_solver == nullptr) {
-    *error = "Linear solver setup failed: " + reason;
-    return false;
-  }
+  BoundProjection(kept_program).Project(&out->x0);
+  out->lambda0 = GatherMultipliers(kept_program);
+  HardBounds(kept_program, options.hard_parameter_bounds).ZeroRows(&out->lambda0);
 
   NlpScalingOptions scaling_options;
   scaling_options.objective_max_gradient =
       options.expert.objective_scaling_max_gradient;
   scaling_options.constraint_max_gradient =
       options.expert.constraint_scaling_max_gradient;
-  if (NlpScaling::MayApply(scaling_options, program)) {
+  if (NlpScaling::MayApply(scaling_options, kept_program)) {
     if (!evaluator.EvaluateDerivatives(out->x0.data(), out->lambda0, &reason)) {
       *error = "Evaluation at the initial point failed: " + reason;
       return false;
     }
     out->scaling = NlpScaling::Compute(
-        scaling_options, program, ConstraintProjector(program).has_penalties(),
+        scaling_options, kept_program,
+        ConstraintProjector(kept_program).has_penalties(),
         evaluator.gradient(), evaluator.jacobian());
     evaluator.set_objective_scale(out->scaling.objective_scale());
     if (out->scaling.constraint_scales().size() > 0) {

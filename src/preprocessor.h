@@ -11,28 +11,25 @@
 #include <string>
 
 #include "Eigen/Core"
-#include "evaluator.h"
-#include "kkt_solver.h"
 #include "minimizer_options.h"
 #include "nlp_scaling.h"
 #include "program.h"
+#include "solve_structure.h"
 #include "proxnlp/problem.h"
 #include "proxnlp/solver.h"
 
 namespace proxnlp::internal {
 
-// Everything the minimizer needs. Not copyable: the evaluator refers to the
-// program.
+// Everything the minimizer needs.
 struct PreprocessedProblem {
-  PreprocessedProblem() = default;
-  PreprocessedProblem(const PreprocessedProblem&) = delete;
-  PreprocessedProblem& operator=(const PreprocessedProblem&) = delete;
-
-  Program program;
+  // The program, evaluator and KKT solver: built for this solve, or kept
+  // by the Problem from the last one of the same structure. Owned by the
+  // Problem (ProblemImpl::solve_structure).
+  SolveStructure* structure = nullptr;
+  // The structure came from an earlier solve.
+  bool structure_reused = false;
   MinimizerOptions options;
   LinearSolverType linear_solver_type = LinearSolverType::AUTO;
-  std::unique_ptr<Evaluator> evaluator;
-  std::unique_ptr<KktSolver> kkt_solver;
   NlpScaling scaling;
   // The user's parameter values as given (ambient), restored when the solve
   // leaves no usable solution after writing iterates into them.
@@ -57,8 +54,11 @@ LinearSolverType ResolveLinearSolverType(const Solver::Options& options,
                                          const Program& program);
 
 // Fills `preprocessed`; the problem counts and the solver choices go into
-// `summary` as soon as they are known. False, with the Summary's message in
-// `error`, for invalid input or when the starting point does not evaluate.
+// `summary` as soon as they are known. The structure is reused from the
+// problem's last solve when it serves (SolveStructure::Serves, with the
+// same evaluator and KKT solver options), and otherwise built and kept by
+// the problem. False, with the Summary's message in `error`, for invalid
+// input or when the starting point does not evaluate.
 bool Preprocess(const Solver::Options& options, Problem* problem,
                 PreprocessedProblem* preprocessed, Solver::Summary* summary,
                 std::string* error);

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "glog/logging.h"
+#include "solve_structure.h"
 
 namespace proxnlp::internal {
 
@@ -19,6 +20,8 @@ ProblemImpl::ProblemImpl(ceres::Problem* borrowed,
 }
 
 ProblemImpl::~ProblemImpl() {
+  // Before the functions and sets it refers to.
+  solve_structure_.reset();
   for (ceres::CostFunction* function : owned_functions_) delete function;
   for (ConstraintSet* set : owned_sets_) delete set;
 }

@@ -16,6 +16,8 @@
 
 namespace proxnlp::internal {
 
+struct SolveStructure;
+
 // c(x) ∈ set, with its multipliers (the warm start before Solve, the result
 // after).
 class ConstraintBlock {
@@ -94,6 +96,13 @@ class ProblemImpl {
   void RecordError(const std::string& error);
   const std::vector<std::string>& errors() const { return errors_; }
 
+  // What the last Solve built from this problem's structure
+  // (solve_structure.h), for the next Solve to reuse or replace. A cache:
+  // it changes no answer, so a const Problem may update it.
+  std::unique_ptr<SolveStructure>& solve_structure() const {
+    return solve_structure_;
+  }
+
  private:
   // Checks the parameter blocks of a new block against `function` and
   // objective(); registers blocks not yet known. False (with `error`) on a
@@ -119,6 +128,8 @@ class ProblemImpl {
   // (from 1) in messages, which is what the user can find in their code.
   int num_constraint_block_calls_ = 0;
   int num_objective_term_calls_ = 0;
+  // Refers to the blocks above; the destructor resets it first.
+  mutable std::unique_ptr<SolveStructure> solve_structure_;
 };
 
 // The solver's way to the storage of a Problem, which the public class

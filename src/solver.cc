@@ -16,7 +16,7 @@ namespace {
 void WriteBack(const internal::PreprocessedProblem& preprocessed,
                const internal::MinimizerResult& result,
                const Solver::Summary& summary) {
-  const internal::Program& program = preprocessed.program;
+  const internal::Program& program = preprocessed.structure->program;
   if (!summary.IsSolutionUsable() ||
       result.x.size() != preprocessed.x0.size()) {
     if (preprocessed.options.update_state_every_iteration) {
@@ -60,15 +60,16 @@ void Solve(const Solver::Options& options, Problem* problem,
   summary->preprocessor_time_in_seconds = minimizer_start - start;
 
   internal::MinimizerResult result;
-  internal::Minimize(preprocessed.options, preprocessed.program,
-                     preprocessed.evaluator.get(),
-                     preprocessed.kkt_solver.get(), preprocessed.scaling,
+  internal::SolveStructure& structure = *preprocessed.structure;
+  internal::Minimize(preprocessed.options, structure.program,
+                     structure.evaluator.get(), structure.kkt_solver.get(),
+                     preprocessed.scaling,
                      preprocessed.x0, preprocessed.lambda0,
                      preprocessed.start_evaluated, start, summary, &result);
   summary->minimizer_time_in_seconds =
       internal::WallTimeInSeconds() - minimizer_start;
   summary->evaluation_time_in_seconds =
-      preprocessed.evaluator->time_in_seconds();
+      structure.evaluator->time_in_seconds();
   WriteBack(preprocessed, result, *summary);
   summary->total_time_in_seconds = internal::WallTimeInSeconds() - start;
 }

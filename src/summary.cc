@@ -137,6 +137,10 @@ std::string Solver::Summary::FullReport() const {
   Row(&report, "Linear solver", ToString(linear_solver_type_given),
       ToString(linear_solver_type_used));
   Row(&report, "Threads", Int(num_threads_given), Int(num_threads_used));
+  if (num_threads_used >= 0) {
+    Row(&report, "Structure",
+        structure_reused ? "reused from the last solve" : "built");
+  }
   report += "\n";
 
   if (MinimizerRan(*this)) {

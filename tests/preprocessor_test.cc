@@ -115,7 +115,8 @@ TEST_F(PreprocessorTest, ScalesTheStartingMultipliersWithTheConstraints) {
   double cost = 0.0;
   VectorXd c;
   ASSERT_TRUE(
-      preprocessed_->evaluator->EvaluateValues(x.data(), &cost, &c, &error_));
+      preprocessed_->structure->evaluator->EvaluateValues(x.data(), &cost, &c,
+                                                          &error_));
   EXPECT_NEAR(c[0], 100.0, 1e-12);
 
   // ∇F(x0) = (1, 0) − (2, −1) = (−1, 1).

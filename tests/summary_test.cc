@@ -129,6 +129,8 @@ TEST(Summary, FullReportOfFilledSummary) {
   EXPECT_THAT(full, ContainsRegex(Row("Line search evaluations", "15")));
   EXPECT_THAT(full, ContainsRegex(Row("Factorizations", "14")));
 
+  EXPECT_THAT(full, ContainsRegex(Row("Structure", "built")));
+
   EXPECT_THAT(full, HasSubstr("Time (in seconds):\n"));
   EXPECT_THAT(full, ContainsRegex(Row("Preprocessor", "0\\.125000")));
   EXPECT_THAT(full, ContainsRegex(Row("  Evaluation", "0\\.250000")));
@@ -164,7 +166,7 @@ TEST(Summary, FullReportColumnsAreAligned) {
   }
   EXPECT_EQ(
       rows,
-      36);  // 11 problem, 7 minimizer, 3 cost, 4 norms, 6 counts, 5 times.
+      37);  // 11 problem, 8 minimizer, 3 cost, 4 norms, 6 counts, 5 times.
 }
 
 TEST(Summary, FailureDuringPreprocessingShowsSizesButNoCosts) {

@@ -373,6 +373,14 @@ struct Solver {
     int num_threads_given = -1;
     /// The number of threads used.
     int num_threads_used = -1;
+    /// True when this Solve reused what the last Solve of the same Problem
+    /// built from its structure (the block layout, the sparsity patterns,
+    /// the linear solver's ordering and symbolic factorisation), since
+    /// nothing structural changed in between: no block added or removed,
+    /// no block made constant or variable, no manifold or bound changed,
+    /// and the same Hessian approximation, linear solver, threads and
+    /// regularisation options. Results do not depend on it.
+    bool structure_reused = false;
 
     /// One entry per iteration, starting with iteration 0.
     std::vector<IterationSummary> iterations;
