@@ -1,5 +1,7 @@
 #include "preprocessor.h"
 
+#include <algorithm>
+
 #include "bound_projection.h"
 #include "constraint_projector.h"
 #include "finite_difference_hessian.h"
@@ -234,7 +236,10 @@ bool Preprocess(const Solver::Options& options, Problem* problem,
       options.expert.objective_scaling_max_gradient;
   scaling_options.constraint_max_gradient =
       options.expert.constraint_scaling_max_gradient;
+  // The evaluator holds c(x0) (unscaled) once the scaling is decided.
+  bool evaluated_at_x0 = false;
   if (NlpScaling::MayApply(scaling_options, kept_program)) {
+    evaluated_at_x0 = true;
     if (!evaluator.EvaluateDerivatives(out->x0.data(), out->lambda0, &reason)) {
       *error = "Evaluation at the initial point failed: " + reason;
       return false;
@@ -255,6 +260,28 @@ bool Preprocess(const Solver::Options& options, Problem* problem,
   summary->num_scaled_constraints = out->scaling.num_scaled_constraints();
   summary->min_constraint_scale = out->scaling.min_constraint_scale();
   out->options = TranslateMinimizerOptions(options, out->scaling);
+  const double lambda0_norm =
+      out->lambda0.size() > 0 ? out->lambda0.lpNorm<Eigen::Infinity>() : 0.0;
+  if (lambda0_norm > 0.0) {
+    out->warm_start = true;
+    // The first subproblem's multiplier estimate λ0 + c/μ moves the given
+    // multipliers by c(x0)/μ: μ0 = ‖c(x0)‖/‖λ0‖ keeps that move within
+    // their size, trusting them as far as the start is feasible, clamped
+    // to [warm_start_mu_init, mu_init] for conditioning. Without an
+    // evaluation at x0 (no scaling decided there), the floor.
+    double mu0 = options.warm_start_mu_init;
+    if (evaluated_at_x0) {
+      Eigen::VectorXd c = evaluator.constraints();
+      if (out->scaling.constraint_scales().size() > 0) {
+        c.array() *= out->scaling.constraint_scales().array();
+      }
+      mu0 = ConstraintProjector(kept_program).Violation(c) / lambda0_norm;
+    }
+    out->options.outer_loop.mu_init =
+        std::clamp(mu0, std::min(options.warm_start_mu_init, options.mu_init),
+                   options.mu_init);
+  }
+  summary->warm_start = out->warm_start;
   return true;
 }
 

@@ -38,6 +38,8 @@ struct PreprocessedProblem {
   // problem's starting multipliers (hard-bound rows 0).
   Eigen::VectorXd x0;
   Eigen::VectorXd lambda0;
+  // lambda0 is not all zero: the outer loop starts at the warm start's μ.
+  bool warm_start = false;
   // The evaluator holds its evaluation at (x0, lambda0), made to decide the
   // scaling, which changed nothing: the minimizer need not evaluate there
   // again (a user function is called as often as it needs to be).

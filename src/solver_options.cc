@@ -144,6 +144,9 @@ bool Solver::Options::IsValid(std::string* error) const {
   check.Finite("mu_init", mu_init);
   check.Positive("expert.mu_min", expert.mu_min);
   check.AtLeastField("mu_init", mu_init, "expert.mu_min", expert.mu_min);
+  check.Finite("warm_start_mu_init", warm_start_mu_init);
+  check.AtLeastField("warm_start_mu_init", warm_start_mu_init, "expert.mu_min",
+                     expert.mu_min);
   check.NonNegative("rho", rho);
   check.Finite("rho", rho);
 

@@ -140,6 +140,7 @@ std::string Solver::Summary::FullReport() const {
   if (num_threads_used >= 0) {
     Row(&report, "Structure",
         structure_reused ? "reused from the last solve" : "built");
+    Row(&report, "Start", warm_start ? "warm (multipliers given)" : "cold");
   }
   report += "\n";
 

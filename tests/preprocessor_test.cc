@@ -77,6 +77,33 @@ TEST_F(PreprocessorTest, ResolvesAutoBySize) {
   EXPECT_EQ(preprocessed_->linear_solver_type, LinearSolverType::SPARSE_LDLT);
 }
 
+// A warm start (multipliers given) starts μ at ‖c(x0)‖∞ / ‖λ0‖∞, clamped to
+// [warm_start_mu_init, mu_init]; a cold one at mu_init.
+TEST_F(PreprocessorTest, WarmStartsStartTheMuTheStartsFeasibilityAllows) {
+  Build();
+  Solver::Options options;
+  ASSERT_TRUE(Preprocess(options)) << error_;
+  EXPECT_FALSE(summary_.warm_start);
+  EXPECT_EQ(preprocessed_->options.outer_loop.mu_init, options.mu_init);
+
+  test_.problem().SetMultipliers(line_, {2.0});
+  // x0 = (1, 0) after the bounds: c(x0) = 0, the floor.
+  ASSERT_TRUE(Preprocess(options)) << error_;
+  EXPECT_TRUE(summary_.warm_start);
+  EXPECT_EQ(preprocessed_->options.outer_loop.mu_init,
+            options.warm_start_mu_init);
+  // c(x0) = 1e-3 at (1, 0.001): μ0 = 1e-3 / 2.
+  x_[0] = 1.0;
+  x_[1] = 1e-3;
+  ASSERT_TRUE(Preprocess(options)) << error_;
+  EXPECT_NEAR(preprocessed_->options.outer_loop.mu_init, 5e-4, 1e-15);
+  // c(x0) = −0.5 at (0.5, 0): μ0 = 0.25, clamped to mu_init.
+  x_[0] = 0.5;
+  x_[1] = 0.0;
+  ASSERT_TRUE(Preprocess(options)) << error_;
+  EXPECT_EQ(preprocessed_->options.outer_loop.mu_init, options.mu_init);
+}
+
 TEST_F(PreprocessorTest, StartsInsideTheBoundsWithTheUsersMultipliers) {
   Build();
   test_.problem().SetMultipliers(line_, {2.0});

@@ -113,6 +113,10 @@ std::vector<BrokenRule> BrokenRules() {
       {"mu_init below mu_min", [](O* o) { o->mu_init = 1e-10; },
        p + "mu_init = 1e-10 must be at least Solver::Options::expert.mu_min = "
            "1e-09."},
+      {"warm_start_mu_init below mu_min",
+       [](O* o) { o->warm_start_mu_init = 1e-10; },
+       p + "warm_start_mu_init = 1e-10 must be at least "
+           "Solver::Options::expert.mu_min = 1e-09."},
       {"mu_init infinite", [](O* o) { o->mu_init = kInf; },
        p + "mu_init = inf must be finite."},
       {"mu_update_factor one", [](O* o) { o->expert.mu_update_factor = 1.0; },

@@ -130,6 +130,7 @@ TEST(Summary, FullReportOfFilledSummary) {
   EXPECT_THAT(full, ContainsRegex(Row("Factorizations", "14")));
 
   EXPECT_THAT(full, ContainsRegex(Row("Structure", "built")));
+  EXPECT_THAT(full, ContainsRegex(Row("Start", "cold")));
 
   EXPECT_THAT(full, HasSubstr("Time (in seconds):\n"));
   EXPECT_THAT(full, ContainsRegex(Row("Preprocessor", "0\\.125000")));
@@ -166,7 +167,7 @@ TEST(Summary, FullReportColumnsAreAligned) {
   }
   EXPECT_EQ(
       rows,
-      37);  // 11 problem, 8 minimizer, 3 cost, 4 norms, 6 counts, 5 times.
+      38);  // 11 problem, 9 minimizer, 3 cost, 4 norms, 6 counts, 5 times.
 }
 
 TEST(Summary, FailureDuringPreprocessingShowsSizesButNoCosts) {

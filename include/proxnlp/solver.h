@@ -221,6 +221,16 @@ struct Solver {
     /// multipliers more (warm starts); larger ones let the first
     /// subproblems move far from infeasible starts.
     double mu_init = 1e-2;
+    /// The floor of μ's start in a warm start, a solve that starts with
+    /// multipliers (set with Problem::SetMultipliers, or left in the blocks
+    /// by the last Solve). The first subproblem's multiplier estimate
+    /// λ0 + c(x0)/μ moves the given λ0 by c(x0)/μ, so μ starts at
+    /// ‖c(x0)‖∞ / ‖λ0‖∞, which keeps that move within the multipliers'
+    /// size, clamped to [warm_start_mu_init, mu_init]: a start that nearly
+    /// meets the constraints gets a firm penalty that keeps the first
+    /// subproblem there, where mu_init would let it wander off and come
+    /// back. Summary::warm_start says which start a solve had.
+    double warm_start_mu_init = 1e-4;
     /// Primal proximal weight ρ: adds ρ/2 ‖x ⊖ x_e‖² to each subproblem
     /// (0 disables it).
     double rho = 0.0;
@@ -381,6 +391,9 @@ struct Solver {
     /// and the same Hessian approximation, linear solver, threads and
     /// regularisation options. Results do not depend on it.
     bool structure_reused = false;
+    /// True when the solve started with multipliers, not all zero (see
+    /// Options::warm_start_mu_init).
+    bool warm_start = false;
 
     /// One entry per iteration, starting with iteration 0.
     std::vector<IterationSummary> iterations;
