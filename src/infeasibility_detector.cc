@@ -17,9 +17,9 @@ bool InfeasibilityDetector::Update(double mu, double violation,
                                    const Eigen::VectorXd& normal,
                                    const Eigen::VectorXd& gradient) {
   // Only at the floor (with room for rounding in max(μ·factor, μ_min)) and
-  // only while infeasible; anything else restarts the count.
+  // only while clearly infeasible; anything else restarts the count.
   if (!(mu <= options_.mu_min * (1.0 + 1e-12)) ||
-      !(violation > options_.primal_tolerance) || !std::isfinite(violation)) {
+      !ClearlyInfeasible(violation) || !std::isfinite(violation)) {
     violations_.clear();
     return false;
   }

@@ -13,7 +13,8 @@
 namespace proxnlp::internal {
 
 struct InfeasibilityDetectorOptions {
-  // Violations (∞-norm of c − Π_C(c)) at most this are feasible.
+  // Violations (∞-norm of c − Π_C(c)) at most this are feasible; only
+  // kInfeasibleToleranceFactor times it or more are reported infeasible.
   double primal_tolerance = 1e-6;
   // The penalty floor μ_min: only there can the violation not be pushed
   // further down by the outer loop.
@@ -55,6 +56,16 @@ class InfeasibilityDetector {
               const Eigen::VectorXd& normal, const Eigen::VectorXd& gradient);
 
   const std::string& message() const { return message_; }
+
+  // A violation this many times primal_tolerance or more is clearly
+  // infeasible. Below it, a stall at μ_min is a nearly feasible point (the
+  // rounding of c amplified by 1/μ_min, or a tolerance at the limit of what
+  // the problem allows), and the solve goes on to return it (CONVERGENCE,
+  // or NO_CONVERGENCE with the iterate) rather than discard it.
+  static constexpr double kInfeasibleToleranceFactor = 10.0;
+  bool ClearlyInfeasible(double violation) const {
+    return violation >= kInfeasibleToleranceFactor * options_.primal_tolerance;
+  }
 
  private:
   InfeasibilityDetectorOptions options_;

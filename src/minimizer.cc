@@ -1,12 +1,14 @@
 #include "minimizer.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <limits>
 #include <memory>
 #include <string>
 
 #include "active_set_refinement.h"
 #include "bcl_outer_loop.h"
+#include "block_violations.h"
 #include "constraint_projector.h"
 #include "hard_bounds.h"
 #include "inf_norm.h"
@@ -28,10 +30,23 @@ using SparseMatrix = Eigen::SparseMatrix<double>;
 // A step of at most this × max(1, ‖x‖∞) counts as not moving x.
 constexpr double kStalledStepRatio =
     16.0 * std::numeric_limits<double>::epsilon();
+// Derivatives that fail where the values succeed are stepped around by the
+// retreat (StepSearch::Retreat). A retreat that keeps at most this fraction
+// of the accepted step has found next to nothing that evaluates along it...
+constexpr double kHopelessRetreatRatio = 1e-3;
+// ...and this many such iterations in a row end the solve: the next steps
+// would only repeat the search (docs/options_and_statuses.md, FAILURE).
+constexpr int kMaxHopelessRetreats = 3;
 // Outer updates at one iterate (a subproblem already solved for the new
 // multipliers may be updated again at once); the cap keeps μ = μ_min from
 // looping.
 constexpr int kMaxOuterUpdatesPerIteration = 8;
+
+std::string FormatViolation(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.2e", value);
+  return buffer;
+}
 
 class PdalMinimizer {
  public:
@@ -101,6 +116,14 @@ class PdalMinimizer {
   std::unique_ptr<BclOuterLoop> outer_;
   std::unique_ptr<QuasiNewtonModel> quasi_newton_;
   Iterate iterate_;
+  // The best iterate recorded (Termination::best_row) and its certifying
+  // multipliers in the user's units, returned when the solve ends on a
+  // failure or a stall.
+  Vector best_x_;
+  Vector best_multipliers_;
+  // Consecutive iterations whose retreat kept at most
+  // kHopelessRetreatRatio of the step.
+  int num_hopeless_retreats_ = 0;
   // The weight of the robust losses' curvature in H (EXACT).
   LossCurvatureDamping loss_curvature_;
 };
@@ -154,17 +177,23 @@ bool PdalMinimizer::UpdateSubproblem(const Vector& c, double violation,
       case BclOuterLoop::Outcome::kAtPenaltyFloor: {
         // μ cannot shrink: if the violation is stationary for
         // ½‖c − Π_C(c)‖², no feasible point is reachable from here.
+        // Only clearly above the tolerance: a violation near it is a
+        // nearly solved problem, whose iterate the solve should return.
         Vector normal;
         projector_.ProjectOnNormalCone(c, &normal);
-        if (InfNorm(ViolationGradient(normal)) <=
-            options_.outer_loop.dual_tolerance) {
+        Vector user_normal;
+        projector_.ProjectOnNormalCone(scaling_.ToUserConstraints(c),
+                                       &user_normal);
+        const double user_violation = InfNorm(user_normal);
+        if (infeasibility_.ClearlyInfeasible(user_violation) &&
+            InfNorm(ViolationGradient(normal)) <=
+                options_.outer_loop.dual_tolerance) {
           termination_.End(
               TerminationType::INFEASIBLE,
               "Converged to a stationary point of the constraint violation "
               "that is not feasible (violation " +
-                  std::to_string(
-                      projector_.Violation(scaling_.ToUserConstraints(c))) +
-                  ").");
+                  FormatViolation(user_violation) + "): " +
+                  LargestViolationsText(program_, user_normal) + ".");
           return false;
         }
         return true;
@@ -231,6 +260,10 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
     termination_.Record(report);
     result->x = iterate_.x;
     result->multipliers = scaling_.ToUserMultipliers(certificate.multipliers);
+    if (termination_.last_is_best()) {
+      best_x_ = result->x;
+      best_multipliers_ = result->multipliers;
+    }
 
     // Does it end the solve?
     if (termination_.Converged(evaluator_->cost(),
@@ -244,7 +277,13 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
       if (infeasibility_.Update(subproblem.mu, user_violation,
                                 evaluator_->jacobian(), normal,
                                 ViolationGradient(normal))) {
-        termination_.End(TerminationType::INFEASIBLE, infeasibility_.message());
+        Vector user_normal;
+        projector_.ProjectOnNormalCone(scaling_.ToUserConstraints(c),
+                                       &user_normal);
+        termination_.End(TerminationType::INFEASIBLE,
+                         infeasibility_.message() + " " +
+                             LargestViolationsText(program_, user_normal) +
+                             ".");
         break;
       }
     }
@@ -257,7 +296,7 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
         quasi_newton_ ? quasi_newton_->hessian() : evaluator_->hessian();
     if (!newton_.Compute(current, iterate_, model_hessian, &dx, &dlambda, &step,
                          &error)) {
-      termination_.End(TerminationType::FAILURE, error);
+      termination_.Fail(error);
       break;
     }
     RefineActiveSet(options_.newton_step, newton_, merit_, current, iterate_,
@@ -268,7 +307,7 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
     const double cost = evaluator_->cost();
     if (!search_.Search(newton_, current, iterate_, c, dx, dlambda, &step,
                         &error)) {
-      termination_.End(TerminationType::FAILURE, error);
+      termination_.Fail(error);
       break;
     }
     newton_.UpdateRegularizationFloor(step);
@@ -287,14 +326,33 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
                              step.cost_decrease, cost);
       evaluator_->set_loss_curvature_weight(loss_curvature_.weight());
     }
-    if (!Evaluate(&error) &&
-        !search_.Retreat(x_old, lambda_old, dx, dlambda, &step, &iterate_.x,
-                         &iterate_.lambda, &error)) {
-      termination_.End(TerminationType::FAILURE,
-                       "Derivative evaluation failed at every point tried "
-                       "along the step, and again at the current iterate: " +
-                           error);
-      break;
+    const double accepted_step_size = step.step_size;
+    if (Evaluate(&error)) {
+      num_hopeless_retreats_ = 0;
+    } else {
+      if (!search_.Retreat(x_old, lambda_old, dx, dlambda, &step, &iterate_.x,
+                           &iterate_.lambda, &error)) {
+        termination_.Fail(
+            "Derivative evaluation failed at every point tried along the "
+            "step, and again at the current iterate: " +
+            error);
+        break;
+      }
+      // The error is the last failure the retreat met, which names the
+      // block.
+      num_hopeless_retreats_ =
+          step.step_size <= kHopelessRetreatRatio * accepted_step_size
+              ? num_hopeless_retreats_ + 1
+              : 0;
+      if (num_hopeless_retreats_ >= kMaxHopelessRetreats) {
+        termination_.Fail(
+            "Derivative evaluation failed at an accepted point: " + error +
+            " (" + std::to_string(num_hopeless_retreats_) +
+            " iterations in a row, no point along the step beyond " +
+            FormatViolation(kHopelessRetreatRatio) +
+            " of it had derivatives that evaluate).");
+        break;
+      }
     }
     if (quasi_newton_) {
       Vector s(program_.num_tangent);
@@ -306,6 +364,10 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
       }
       quasi_newton_->Update(s, y);
     }
+  }
+  if (termination_.returns_best()) {
+    result->x = best_x_;
+    result->multipliers = best_multipliers_;
   }
   termination_.WriteSummary(initial_cost, outer_->num_outer_iterations(),
                             search_.num_evaluations(), newton_.statistics(),

@@ -1,7 +1,5 @@
 #include "proxnlp/problem.h"
 
-#include <cmath>
-
 #include "problem_impl.h"
 
 namespace proxnlp {
@@ -50,25 +48,7 @@ std::vector<double> Problem::GetMultipliers(ConstraintBlockId id) const {
 
 void Problem::SetMultipliers(ConstraintBlockId id,
                              const std::vector<double>& multipliers) {
-  internal::ConstraintBlock* block = impl_->FindConstraintBlock(id);
-  if (block == nullptr) {
-    impl_->RecordError(
-        "SetMultipliers: the id is not a constraint block of this problem");
-    return;
-  }
-  if (static_cast<int>(multipliers.size()) != block->num_outputs()) {
-    impl_->RecordError("SetMultipliers: " + std::to_string(multipliers.size()) +
-                       " multipliers given for a constraint block with " +
-                       std::to_string(block->num_outputs()) + " outputs");
-    return;
-  }
-  for (double value : multipliers) {
-    if (!std::isfinite(value)) {
-      impl_->RecordError("SetMultipliers: a multiplier is not finite");
-      return;
-    }
-  }
-  block->multipliers() = multipliers;
+  impl_->SetMultipliers(id, multipliers);
 }
 
 int Problem::NumConstraintBlocks() const {
@@ -88,10 +68,11 @@ int Problem::NumObjectiveTerms() const {
 }
 
 bool Problem::IsValid(std::string* error) const {
-  if (impl_->errors().empty()) return true;
+  const std::vector<std::string> errors = impl_->AllErrors();
+  if (errors.empty()) return true;
   if (error != nullptr) {
     error->clear();
-    for (const std::string& line : impl_->errors()) {
+    for (const std::string& line : errors) {
       if (!error->empty()) *error += "\n";
       *error += line;
     }

@@ -180,6 +180,60 @@ ObjectiveTerm* ProblemImpl::AddObjectiveTerm(
   return objective_terms_.back().get();
 }
 
+void ProblemImpl::SetMultipliers(ConstraintBlockId id,
+                                 const std::vector<double>& multipliers) {
+  ConstraintBlock* block = FindConstraintBlock(id);
+  if (block == nullptr) {
+    unknown_id_multiplier_error_ =
+        "SetMultipliers: the id is not a constraint block of this problem";
+    LOG(ERROR) << "proxnlp: " << unknown_id_multiplier_error_;
+    return;
+  }
+  // Named as the solver names it in every other message: by its position
+  // among the accepted blocks, with its set.
+  int number = 1;
+  while (constraint_blocks_[number - 1].get() != block) ++number;
+  const std::string prefix = "SetMultipliers: constraint block #" +
+                             std::to_string(number) + " (" +
+                             block->set()->Name() + "): ";
+  std::string error;
+  if (static_cast<int>(multipliers.size()) != block->num_outputs()) {
+    error = prefix + std::to_string(multipliers.size()) +
+            " multipliers given for a constraint block with " +
+            std::to_string(block->num_outputs()) +
+            " outputs (one multiplier per output is required)";
+  } else {
+    for (size_t k = 0; k < multipliers.size(); ++k) {
+      if (!std::isfinite(multipliers[k])) {
+        error = prefix + "multiplier " + std::to_string(k) +
+                " is not finite (every multiplier must be finite)";
+        break;
+      }
+    }
+  }
+  if (!error.empty()) {
+    LOG(ERROR) << "proxnlp: " << error;
+    block->set_multiplier_error(std::move(error));
+    return;
+  }
+  block->set_multiplier_error("");
+  unknown_id_multiplier_error_.clear();
+  block->multipliers() = multipliers;
+}
+
+std::vector<std::string> ProblemImpl::AllErrors() const {
+  std::vector<std::string> all = errors_;
+  for (const auto& block : constraint_blocks_) {
+    if (!block->multiplier_error().empty()) {
+      all.push_back(block->multiplier_error());
+    }
+  }
+  if (!unknown_id_multiplier_error_.empty()) {
+    all.push_back(unknown_id_multiplier_error_);
+  }
+  return all;
+}
+
 ConstraintBlock* ProblemImpl::FindConstraintBlock(ConstraintBlockId id) const {
   return constraint_block_set_.count(id) ? id : nullptr;
 }

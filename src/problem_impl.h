@@ -36,11 +36,21 @@ class ConstraintBlock {
   std::vector<double>& multipliers() { return multipliers_; }
   const std::vector<double>& multipliers() const { return multipliers_; }
 
+  // The misuse of the last SetMultipliers call on this block, empty when it
+  // was valid. Kept here, not with the Add* misuses, so that a corrected
+  // call clears it: a rejected warm start is an error of that call, not of
+  // the problem's structure.
+  const std::string& multiplier_error() const { return multiplier_error_; }
+  void set_multiplier_error(std::string error) {
+    multiplier_error_ = std::move(error);
+  }
+
  private:
   ceres::CostFunction* function_;
   ConstraintSet* set_;
   std::vector<double*> parameter_blocks_;
   std::vector<double> multipliers_;
+  std::string multiplier_error_;
 };
 
 // g(x), a scalar added to F.
@@ -94,6 +104,16 @@ class ProblemImpl {
   void RecordError(const std::string& error);
   const std::vector<std::string>& errors() const { return errors_; }
 
+  // SetMultipliers: sets the block's multipliers, or records why they are
+  // rejected (the block's previous multipliers are kept). A rejected call
+  // is reported by IsValid and Solve until a valid call replaces it: on
+  // the same block, or, for an id that is not a block of this problem, on
+  // any block.
+  void SetMultipliers(ConstraintBlockId id,
+                      const std::vector<double>& multipliers);
+  // The Add* misuses, then the pending SetMultipliers misuses, one each.
+  std::vector<std::string> AllErrors() const;
+
  private:
   // Checks the parameter blocks of a new block against `function` and
   // objective(); registers blocks not yet known. False (with `error`) on a
@@ -115,6 +135,9 @@ class ProblemImpl {
   std::unordered_set<ceres::CostFunction*> owned_functions_;
   std::unordered_set<ConstraintSet*> owned_sets_;
   std::vector<std::string> errors_;
+  // A SetMultipliers call with an id that is not a block of this problem,
+  // until the next valid SetMultipliers call.
+  std::string unknown_id_multiplier_error_;
   // Add* calls so far, accepted or not: blocks are named by call number
   // (from 1) in messages, which is what the user can find in their code.
   int num_constraint_block_calls_ = 0;

@@ -192,9 +192,20 @@ std::string Solver::Summary::FullReport() const {
 }
 
 bool Solver::Summary::IsSolutionUsable() const {
-  return termination_type == TerminationType::CONVERGENCE ||
-         termination_type == TerminationType::NO_CONVERGENCE ||
-         termination_type == TerminationType::USER_SUCCESS;
+  switch (termination_type) {
+    case TerminationType::CONVERGENCE:
+    case TerminationType::NO_CONVERGENCE:
+    case TerminationType::USER_SUCCESS:
+      return true;
+    case TerminationType::FAILURE:
+      // A failure after the first step returns the best iterate; one before
+      // it (invalid input, the start point, the first step) returns nothing.
+      return num_iterations > 0;
+    case TerminationType::INFEASIBLE:
+    case TerminationType::USER_FAILURE:
+      return false;
+  }
+  return false;
 }
 
 }  // namespace proxnlp

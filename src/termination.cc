@@ -38,6 +38,14 @@ const IterationSummary& Termination::Record(const IterateReport& report) {
   rounding_level_iterations_ =
       rounding_step ? rounding_level_iterations_ + 1 : 0;
   iterations_.push_back(row);
+  complementarities_.push_back(report.kkt.complementarity);
+  // A row with a non-finite residual never becomes the best (the
+  // comparison is false).
+  const double score = Score(row, report.kkt.complementarity);
+  if (best_row_ < 0 || score <= best_score_) {
+    best_row_ = static_cast<int>(iterations_.size()) - 1;
+    best_score_ = score;
+  }
 
   if (options_.progress_to_stdout) {
     if (row.iteration == 0) {
@@ -64,11 +72,19 @@ std::string Format(double value) {
 
 }  // namespace
 
-std::string Termination::ResidualsText() const {
-  const IterationSummary& row = iterations_.back();
+double Termination::Score(const IterationSummary& row,
+                          double complementarity) const {
+  return std::max({row.primal_infeasibility / options_.primal_tolerance,
+                   complementarity / options_.primal_tolerance,
+                   row.dual_infeasibility / options_.dual_tolerance});
+}
+
+std::string Termination::ResidualsText(int index) const {
+  if (index < 0) index = static_cast<int>(iterations_.size()) - 1;
+  const IterationSummary& row = iterations_[index];
   return "primal " + Format(row.primal_infeasibility) + ", dual " +
          Format(row.dual_infeasibility) + ", complementarity " +
-         Format(last_complementarity_) + " (tolerances " +
+         Format(complementarities_[index]) + " (tolerances " +
          Format(options_.primal_tolerance) + ", " +
          Format(options_.dual_tolerance) + ")";
 }
@@ -155,11 +171,12 @@ bool Termination::StopRequested() {
     return true;
   }
   if (rounding_level_iterations_ >= kRoundingLevelIterations) {
-    End(TerminationType::NO_CONVERGENCE,
+    const std::string message =
         "No progress: the last " + std::to_string(rounding_level_iterations_) +
-            " steps did not move x beyond rounding, away from the "
-            "tolerances: " +
-            ResidualsText() + ".");
+        " steps did not move x beyond rounding, away from the "
+        "tolerances: " +
+        ResidualsText() + ".";
+    End(TerminationType::NO_CONVERGENCE, message + ReturnBest());
     return true;
   }
   return false;
@@ -171,6 +188,33 @@ void Termination::End(TerminationType type, const std::string& message) {
   message_ = message;
 }
 
+std::string Termination::ReturnBest() {
+  returns_best_ = true;
+  return " The best iterate, iteration " +
+         std::to_string(iterations_[best_row_].iteration) +
+         ", is returned: " + ResidualsText(best_row_) + ".";
+}
+
+void Termination::Fail(const std::string& message) {
+  // Before the first step there is only the starting point: nothing the
+  // solve computed is worth returning.
+  if (iterations_.size() <= 1) {
+    End(TerminationType::FAILURE, message);
+    return;
+  }
+  if (best_score_ <= 1.0) {
+    returns_best_ = true;
+    End(TerminationType::CONVERGENCE,
+        "Converged: iteration " +
+            std::to_string(iterations_[best_row_].iteration) +
+            " met the tolerances (" + ResidualsText(best_row_) +
+            ") and is returned; the solve then stopped on a failure: " +
+            message);
+    return;
+  }
+  End(TerminationType::FAILURE, message + ReturnBest());
+}
+
 void Termination::WriteSummary(double initial_cost, int num_outer_iterations,
                                int num_line_search_evaluations,
                                const LinearSolverStatistics& linear_solver,
@@ -180,13 +224,16 @@ void Termination::WriteSummary(double initial_cost, int num_outer_iterations,
   summary->initial_cost = initial_cost;
   summary->iterations = iterations_;
   if (!iterations_.empty()) {
-    const IterationSummary& last = iterations_.back();
-    summary->num_iterations = last.iteration;
-    summary->final_cost = last.cost;
-    summary->primal_infeasibility = last.primal_infeasibility;
-    summary->dual_infeasibility = last.dual_infeasibility;
-    summary->complementarity = last_complementarity_;
-    summary->final_mu = last.mu;
+    // The final values describe the iterate returned.
+    const int index = returns_best_ ? best_row_
+                                    : static_cast<int>(iterations_.size()) - 1;
+    const IterationSummary& final_row = iterations_[index];
+    summary->num_iterations = iterations_.back().iteration;
+    summary->final_cost = final_row.cost;
+    summary->primal_infeasibility = final_row.primal_infeasibility;
+    summary->dual_infeasibility = final_row.dual_infeasibility;
+    summary->complementarity = complementarities_[index];
+    summary->final_mu = final_row.mu;
   }
   summary->num_outer_iterations = num_outer_iterations;
   summary->num_line_search_evaluations = num_line_search_evaluations;

@@ -74,8 +74,35 @@ class Termination {
   // tolerances count as converged.
   static constexpr double kNearToleranceFactor = 100.0;
 
-  // Ends the solve with `type` (FAILURE, INFEASIBLE) and `message`.
+  // Ends the solve with `type` (FAILURE, INFEASIBLE) and `message`; the
+  // last recorded iterate is the result.
   void End(TerminationType type, const std::string& message);
+
+  // Ends the solve on a failed computation (a Newton step, a line search,
+  // an evaluation) described by `message`. Before the first step (at most
+  // the starting point recorded) it is FAILURE, and the solve returns
+  // nothing. Later the result is the best iterate recorded (see
+  // best_row()): CONVERGENCE if it met the tolerances, FAILURE otherwise,
+  // with a message that says which iterate it is and how good.
+  void Fail(const std::string& message);
+
+  // The recorded iterate with the smallest KKT residuals relative to the
+  // tolerances, max(primal/primal_tolerance, complementarity/
+  // primal_tolerance, dual/dual_tolerance), the later one on ties; -1
+  // before the first Record. An index into iterations().
+  int best_row() const { return best_row_; }
+  // Whether the last Record was of the best iterate, which the caller
+  // should then keep.
+  bool last_is_best() const {
+    return best_row_ >= 0 && best_row_ + 1 == static_cast<int>(iterations_.size());
+  }
+  // The solve returns the best iterate rather than the last one: it
+  // ended by Fail after the first step, or by the "No progress" stall,
+  // where the iterates have stopped improving and the last one can be
+  // much worse than an earlier one (a degenerate constraint). At an
+  // iteration or time budget the last iterate is returned, the point a
+  // continued solve would start from.
+  bool returns_best() const { return returns_best_; }
 
   bool ended() const { return ended_; }
   TerminationType type() const { return type_; }
@@ -92,14 +119,24 @@ class Termination {
                     Solver::Summary* summary) const;
 
  private:
-  // The last row's KKT residuals and the tolerances, for messages.
-  std::string ResidualsText() const;
+  // A row's KKT residuals and the tolerances, for messages (the last row's
+  // by default).
+  std::string ResidualsText(int row = -1) const;
+  // The best row's residuals relative to the tolerances (see best_row()).
+  double Score(const IterationSummary& row, double complementarity) const;
+  // Makes the best iterate the result, with a sentence that says so.
+  std::string ReturnBest();
 
   const TerminationOptions options_;
   const double start_time_;
   std::function<void()> before_callbacks_;
   std::vector<IterationSummary> iterations_;
   double last_complementarity_ = -1.0;
+  // The complementarity residual of every row (IterationSummary has none).
+  std::vector<double> complementarities_;
+  int best_row_ = -1;
+  double best_score_ = 0.0;
+  bool returns_best_ = false;
   double previous_iteration_end_;
   double previous_scaled_cost_ = 0.0;
   // Consecutive iterates reached by a step at the rounding level.

@@ -434,5 +434,226 @@ TEST(FaultInjection, DerivativesFailingEverywhereEndInFailure) {
   EXPECT_EQ(x, 1.0);
 }
 
+// --- Derivatives failing where the values succeed, persistently -------------
+
+// c = x − 1 ≤ 0, whose Jacobian fails for x > 0.5 (the values never do),
+// against r = x − 2: every step goes into the failing region, so the
+// retreats keep less and less of it.
+class JacobianFailsAboveHalf final : public ceres::SizedCostFunction<1, 1> {
+ public:
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    const double x = parameters[0][0];
+    residuals[0] = x - 1.0;
+    if (jacobians != nullptr && jacobians[0] != nullptr) {
+      if (x > 0.5) return false;
+      jacobians[0][0] = 1.0;
+    }
+    return true;
+  }
+};
+
+// The same constraint with a Jacobian that evaluates at the start point
+// only: each retreat comes back to it.
+class JacobianOnlyAtStart final : public ceres::SizedCostFunction<1, 1> {
+ public:
+  explicit JacobianOnlyAtStart(double start) : start_(start) {}
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    const double x = parameters[0][0];
+    residuals[0] = x - 1.0;
+    if (jacobians != nullptr && jacobians[0] != nullptr) {
+      if (x != start_) return false;
+      jacobians[0][0] = 1.0;
+    }
+    return true;
+  }
+
+ private:
+  const double start_;
+};
+
+struct ToTwo {
+  template <typename T>
+  bool operator()(const T* x, T* r) const {
+    r[0] = x[0] - T(2.0);
+    return true;
+  }
+};
+
+// The docs promise FAILURE naming the block, not a run of zero-length steps
+// into the iteration limit or NO_CONVERGENCE.
+void ExpectDerivativeFailure(const Solver::Summary& summary) {
+  EXPECT_EQ(summary.termination_type, TerminationType::FAILURE)
+      << summary.FullReport();
+  EXPECT_THAT(summary.message,
+              HasSubstr("Derivative evaluation failed at an accepted point"));
+  EXPECT_THAT(summary.message,
+              HasSubstr("constraint block #1 (NegativeOrthantSet)"));
+  EXPECT_THAT(summary.message, HasSubstr("3 iterations in a row"));
+}
+
+TEST(FaultInjection, JacobianFailingOnlyAwayFromTheStartEndsInFailure) {
+  double x = 0.0;
+  Problem problem;
+  problem.objective()->AddResidualBlock(
+      new ceres::AutoDiffCostFunction<ToTwo, 1, 1>(new ToTwo), nullptr, &x);
+  problem.AddInequalityConstraintBlock(new JacobianOnlyAtStart(x), &x);
+  Recorder recorder;
+  Solver::Options options;
+  options.callbacks = {&recorder};
+  Solver::Summary summary;
+  Solve(options, &problem, &summary);
+  ExpectDerivativeFailure(summary);
+  // Every retreat ends at the start point, so each iteration is one of the
+  // three that end the solve.
+  EXPECT_EQ(summary.num_iterations, 2);
+  for (const IterationSummary& row : recorder.rows) {
+    EXPECT_EQ(row.step_norm, 0.0) << row.iteration;
+  }
+  // The start point is the only iterate, and what the user keeps.
+  EXPECT_EQ(x, 0.0);
+  ExpectEveryRowFinite(recorder);
+}
+
+TEST(FaultInjection, JacobianFailingBeyondABoundaryEndsInFailure) {
+  double x = 0.0;
+  Problem problem;
+  problem.objective()->AddResidualBlock(
+      new ceres::AutoDiffCostFunction<ToTwo, 1, 1>(new ToTwo), nullptr, &x);
+  problem.AddInequalityConstraintBlock(new JacobianFailsAboveHalf, &x);
+  Recorder recorder;
+  Solver::Options options;
+  options.callbacks = {&recorder};
+  Solver::Summary summary;
+  Solve(options, &problem, &summary);
+  ExpectDerivativeFailure(summary);
+  // Each retreat at least halves the step kept, so within about
+  // log2(1000) ≈ 10 iterations it keeps less than 1e-3 of it, and three
+  // such iterations end the solve: far from the iteration limit.
+  EXPECT_LT(summary.num_iterations, 20);
+  // The iterates crept up to the boundary of the failing region, and the
+  // best of them (they all improved) is the user's.
+  EXPECT_TRUE(summary.IsSolutionUsable());
+  EXPECT_LE(x, 0.5);
+  EXPECT_GT(x, 0.49);
+  EXPECT_EQ(summary.dual_infeasibility, recorder.rows.back().dual_infeasibility);
+  ExpectEveryRowFinite(recorder);
+}
+
+// --- A numerical breakdown late in a solve -----------------------------------
+
+// c = x0² + x1² − 1 = 0, with a hand-written Hessian that is exact for its
+// first kHonestHessians evaluations and then turns strongly negative, as a
+// model with a numerical defect might: with expert.max_regularization = 1
+// no regularisation then restores the KKT inertia.
+class HessianDegradesAfterAFewCalls final
+    : public ceres::SizedCostFunction<1, 2>,
+      public SecondOrderFunction {
+ public:
+  static constexpr int kHonestHessians = 4;
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    const double* x = parameters[0];
+    residuals[0] = x[0] * x[0] + x[1] * x[1] - 1.0;
+    if (jacobians != nullptr && jacobians[0] != nullptr) {
+      jacobians[0][0] = 2.0 * x[0];
+      jacobians[0][1] = 2.0 * x[1];
+    }
+    return true;
+  }
+  bool EvaluateWeightedHessian(double const* const* /*parameters*/,
+                               const double* weights,
+                               double* hessian) const override {
+    const bool honest = ++num_calls_ <= kHonestHessians;
+    hessian[0] = hessian[3] = honest ? 2.0 * weights[0] : -1e4;
+    hessian[1] = hessian[2] = 0.0;
+    return true;
+  }
+  int num_calls() const { return num_calls_; }
+
+ private:
+  mutable int num_calls_ = 0;
+};
+
+struct ToTwoOne {
+  template <typename T>
+  bool operator()(const T* x, T* r) const {
+    r[0] = x[0] - T(2.0);
+    r[1] = x[1] - T(1.0);
+    return true;
+  }
+};
+
+// Copies the user's parameter block at every iteration
+// (update_state_every_iteration), so that a test can tell which iterate the
+// user was given.
+class StateRecorder : public IterationCallback {
+ public:
+  explicit StateRecorder(const double* x) : x_(x) {}
+  CallbackReturnType operator()(const IterationSummary& summary) override {
+    rows.push_back(summary);
+    states.push_back({x_[0], x_[1]});
+    return ceres::SOLVER_CONTINUE;
+  }
+  std::vector<IterationSummary> rows;
+  std::vector<std::vector<double>> states;
+
+ private:
+  const double* x_;
+};
+
+TEST(FaultInjection, LateNumericalBreakdownReturnsTheBestIterate) {
+  double x[2] = {0.5, 2.0};
+  Problem problem;
+  problem.objective()->AddResidualBlock(
+      new ceres::AutoDiffCostFunction<ToTwoOne, 2, 2>(new ToTwoOne), nullptr,
+      x);
+  auto* circle = new HessianDegradesAfterAFewCalls;
+  ConstraintBlockId id = problem.AddEqualityConstraintBlock(circle, x);
+  StateRecorder recorder(x);
+  Solver::Options options;
+  options.primal_tolerance = 1e-10;
+  options.dual_tolerance = 1e-10;
+  options.expert.max_regularization = 1.0;
+  options.update_state_every_iteration = true;
+  options.callbacks = {&recorder};
+  Solver::Summary summary;
+  Solve(options, &problem, &summary);
+  ASSERT_EQ(summary.termination_type, TerminationType::FAILURE)
+      << summary.FullReport();
+  EXPECT_THAT(summary.message, HasSubstr("Numerical breakdown"));
+  EXPECT_GT(circle->num_calls(),
+            HessianDegradesAfterAFewCalls::kHonestHessians);
+  ASSERT_GT(summary.num_iterations, 0);
+  // The best iterate: the smallest KKT residuals relative to the
+  // tolerances.
+  auto score = [&](const IterationSummary& row) {
+    return std::max(row.primal_infeasibility / options.primal_tolerance,
+                    row.dual_infeasibility / options.dual_tolerance);
+  };
+  size_t best = 0;
+  for (size_t i = 1; i < recorder.rows.size(); ++i) {
+    if (score(recorder.rows[i]) <= score(recorder.rows[best])) best = i;
+  }
+  EXPECT_GT(best, 0u);  // the solve made progress before it broke down
+  EXPECT_LT(score(recorder.rows[best]), score(recorder.rows[0]));
+  EXPECT_THAT(summary.message,
+              HasSubstr("iteration " +
+                        std::to_string(recorder.rows[best].iteration)));
+  // It is the user's, with its residuals in the Summary.
+  EXPECT_TRUE(summary.IsSolutionUsable());
+  EXPECT_EQ(summary.primal_infeasibility,
+            recorder.rows[best].primal_infeasibility);
+  EXPECT_EQ(summary.dual_infeasibility, recorder.rows[best].dual_infeasibility);
+  EXPECT_EQ(x[0], recorder.states[best][0]);
+  EXPECT_EQ(x[1], recorder.states[best][1]);
+  // And so are its multipliers: near the circle's exact one, ‖(2, 1)‖ − 1
+  // halved (∇F = x − (2, 1) = −2λx at x = (2, 1)/√5).
+  ASSERT_EQ(problem.GetMultipliers(id).size(), 1u);
+  EXPECT_NEAR(problem.GetMultipliers(id)[0], 0.5 * (std::sqrt(5.0) - 1.0),
+              0.1);
+}
+
 }  // namespace
 }  // namespace proxnlp

@@ -81,6 +81,28 @@ TEST(InfeasibilityDetector, FeasiblePointsAreNeverInfeasible) {
             0);
 }
 
+// Stalled and stationary, but within kInfeasibleToleranceFactor of the
+// tolerance: a nearly feasible point (1.5e-6 against 1e-6), not an
+// infeasible problem. From the factor on it is infeasible.
+TEST(InfeasibilityDetector, ViolationsNearTheToleranceAreNotInfeasible) {
+  const double factor = InfeasibilityDetector::kInfeasibleToleranceFactor;
+  ASSERT_GE(factor, 10.0);
+  for (double violation : {1.5e-6, 0.99 * factor * 1e-6}) {
+    InfeasibilityDetector detector(Options());
+    EXPECT_FALSE(detector.ClearlyInfeasible(violation)) << violation;
+    EXPECT_EQ(FirstDetection(&detector, 20, kMuMin, violation, Jacobian(1.0),
+                             Normal(violation, -violation)),
+              0)
+        << violation;
+  }
+  InfeasibilityDetector detector(Options());
+  const double clear = factor * 1e-6;
+  EXPECT_TRUE(detector.ClearlyInfeasible(clear));
+  EXPECT_EQ(FirstDetection(&detector, 20, kMuMin, clear, Jacobian(1.0),
+                           Normal(clear, -clear)),
+            4);
+}
+
 TEST(InfeasibilityDetector, DecreasingViolationIsNotStalled) {
   InfeasibilityDetector detector(Options());
   double violation = 1.0;

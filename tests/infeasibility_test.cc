@@ -19,6 +19,7 @@ namespace proxnlp {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 using testing::SaysWhy;
 
 // r = x − target, for a block of size N.
@@ -54,11 +55,24 @@ ceres::CostFunction* NewAffine2(double a0, double a1, double b) {
   return new AutoDiffFunction<Affine2, 1, 2>(new Affine2(a0, a1, b));
 }
 
+// c = x − b, for a scalar.
+struct Affine1 {
+  explicit Affine1(double b) : b(b) {}
+  template <typename T>
+  bool operator()(const T* x, T* c) const {
+    c[0] = x[0] - T(b);
+    return true;
+  }
+  double b;
+};
+
 void ExpectInfeasible(const Solver::Summary& summary, double expected_violation,
                       double tolerance = 1e-5) {
   EXPECT_EQ(summary.termination_type, TerminationType::INFEASIBLE)
       << summary.FullReport();
   EXPECT_THAT(summary.message, HasSubstr("not feasible"));
+  // Which block is violated most, named as every other message names it.
+  EXPECT_THAT(summary.message, HasSubstr("largest violation in "));
   EXPECT_NEAR(summary.primal_infeasibility, expected_violation, tolerance);
   // Found, not run into the iteration limit.
   EXPECT_LT(summary.num_iterations, Solver::Options().max_num_iterations);
@@ -227,6 +241,95 @@ INSTANTIATE_TEST_SUITE_P(Scales, DisjointDiscs,
                                            Scaling{1e2, 1e-9},
                                            Scaling{1e3, 1e-9}));
 
+// x0 + x1 = 1 and 3(x0 + x1) = 9: the least violation ½(s − 1)² +
+// ½(3s − 9)² is at s = 2.8, where the first block is violated by 1.8 and
+// the second by 0.6. The message names the first, with its violation, and
+// not the second (below half the largest).
+TEST(Infeasible, MessageNamesTheMostViolatedBlock) {
+  double x[2] = {0.25, 0.5};
+  Problem problem;
+  problem.objective()->AddResidualBlock(NewToTarget<2>({0.0, 0.0}), nullptr, x);
+  problem.AddEqualityConstraintBlock(NewAffine2(1, 1, 1), x);
+  problem.AddEqualityConstraintBlock(NewAffine2(3, 3, 9), x);
+  Solver::Summary summary;
+  Solve(Solver::Options(), &problem, &summary);
+  ExpectInfeasible(summary, 1.8);
+  EXPECT_THAT(summary.message,
+              HasSubstr("largest violation in constraint block #1 "
+                        "(EqualitySet): 1.80e+00 at output 0"));
+  EXPECT_THAT(summary.message, Not(HasSubstr("constraint block #2")));
+}
+
+TEST(Infeasible, MessageNamesEveryBlockOfATie) {
+  double x[2] = {0.25, 0.5};
+  Problem problem;
+  problem.objective()->AddResidualBlock(NewToTarget<2>({0.0, 0.0}), nullptr, x);
+  problem.AddEqualityConstraintBlock(NewAffine2(1, 1, 1), x);
+  problem.AddEqualityConstraintBlock(NewAffine2(1, 1, 2), x);
+  Solver::Summary summary;
+  Solve(Solver::Options(), &problem, &summary);
+  ExpectInfeasible(summary, 0.5);
+  EXPECT_THAT(summary.message,
+              HasSubstr("constraint block #1 (EqualitySet): 5.00e-01"));
+  EXPECT_THAT(summary.message,
+              HasSubstr("constraint block #2 (EqualitySet): 5.00e-01"));
+}
+
+// Bounds as rows are named by their variable and coordinate.
+TEST(Infeasible, MessageNamesViolatedBounds) {
+  double x[2] = {0.5, 0.5};
+  Problem problem;
+  AddBoundsContradictingAConstraint(x, &problem);
+  Solver::Options options;
+  options.hard_parameter_bounds = false;
+  Solver::Summary summary;
+  Solve(options, &problem, &summary);
+  ExpectInfeasible(summary, 1.0 / 6.0);
+  EXPECT_THAT(summary.message, HasSubstr("bounds of variable #1"));
+  EXPECT_THAT(summary.message, HasSubstr("at coordinate"));
+}
+
+// x = 0 and x = 3e-6 (r = x − ½): the least violation, 1.5e-6 at
+// x = 1.5e-6, is above primal_tolerance (1e-6) but not clearly: a problem
+// feasible to within rounding of its data, not an infeasible one. The
+// solve returns that point and its multipliers, which a loop can use.
+TEST(NearlyFeasible, ViolationJustAboveToleranceIsNotInfeasible) {
+  double x = 0.5;
+  Problem problem;
+  problem.objective()->AddResidualBlock(NewToTarget<1>({0.5}), nullptr, &x);
+  ConstraintBlockId zero = problem.AddEqualityConstraintBlock(
+      new AutoDiffFunction<Affine1, 1, 1>(new Affine1(0.0)), &x);
+  ConstraintBlockId tiny = problem.AddEqualityConstraintBlock(
+      new AutoDiffFunction<Affine1, 1, 1>(new Affine1(3e-6)), &x);
+  Solver::Summary summary;
+  Solve(Solver::Options(), &problem, &summary);
+  EXPECT_NE(summary.termination_type, TerminationType::INFEASIBLE)
+      << summary.FullReport();
+  EXPECT_THAT(summary.message, SaysWhy(summary.termination_type));
+  ASSERT_TRUE(summary.IsSolutionUsable()) << summary.FullReport();
+  EXPECT_NEAR(x, 1.5e-6, 1e-9);
+  EXPECT_NEAR(summary.primal_infeasibility, 1.5e-6, 1e-9);
+  EXPECT_LE(summary.dual_infeasibility, Solver::Options().dual_tolerance);
+  // ∇F + λ1 + λ2 = 0 with ∇F = x − ½: the multipliers are written back.
+  EXPECT_NEAR(problem.GetMultipliers(zero)[0] + problem.GetMultipliers(tiny)[0],
+              0.5, 1e-5);
+}
+
+// The same at ten times the tolerance is clearly infeasible.
+TEST(NearlyFeasible, TenTimesTheToleranceIsInfeasible) {
+  double x = 0.5;
+  Problem problem;
+  problem.objective()->AddResidualBlock(NewToTarget<1>({0.5}), nullptr, &x);
+  problem.AddEqualityConstraintBlock(
+      new AutoDiffFunction<Affine1, 1, 1>(new Affine1(0.0)), &x);
+  problem.AddEqualityConstraintBlock(
+      new AutoDiffFunction<Affine1, 1, 1>(new Affine1(3e-5)), &x);
+  Solver::Summary summary;
+  Solve(Solver::Options(), &problem, &summary);
+  ExpectInfeasible(summary, 1.5e-5, 1e-8);
+  EXPECT_EQ(x, 0.5);
+}
+
 // --- Degenerate but solvable problems ----------------------------------------
 
 // The projection of (1, 2) on x0 + x1 ≤ 1 is (0, 1) with λ = 1; with the
@@ -380,6 +483,75 @@ TEST(Degenerate, PowellSingularHessian) {
   // The minimum is degenerate: x approaches 0 only like F^(1/4).
   for (int i = 0; i < 4; ++i) EXPECT_LT(std::abs(x[i]), 1e-2) << i;
   EXPECT_NEAR(problem.GetMultipliers(sum)[0], 0.0, 1e-5);
+}
+
+// ‖x‖ = 0 (autodiff through sqrt) against r = x − (2, 1): the solution is
+// x = 0, where the constraint is not differentiable, and its exact Hessian
+// (I − x̂x̂ᵀ)/‖x‖ grows without bound as the iterates get there. At a tight
+// tolerance the iterates reach a good point and then wander off it; the
+// solve must return the best iterate it saw, not the last.
+struct Norm {
+  template <typename T>
+  bool operator()(const T* x, T* c) const {
+    c[0] = sqrt(x[0] * x[0] + x[1] * x[1]);
+    return true;
+  }
+};
+
+// Copies the user's parameter block at every iteration.
+class StateRecorder : public IterationCallback {
+ public:
+  explicit StateRecorder(const double* x) : x_(x) {}
+  CallbackReturnType operator()(const IterationSummary& summary) override {
+    rows.push_back(summary);
+    states.push_back({x_[0], x_[1]});
+    return ceres::SOLVER_CONTINUE;
+  }
+  std::vector<IterationSummary> rows;
+  std::vector<std::vector<double>> states;
+
+ private:
+  const double* x_;
+};
+
+TEST(Degenerate, NondifferentiableSolutionReturnsTheBestIterate) {
+  double x[2] = {1.0, 0.5};
+  Problem problem;
+  problem.objective()->AddResidualBlock(NewToTarget<2>({2.0, 1.0}), nullptr, x);
+  problem.AddEqualityConstraintBlock(new AutoDiffFunction<Norm, 1, 2>(new Norm),
+                                     x);
+  StateRecorder recorder(x);
+  Solver::Options options;
+  options.primal_tolerance = 1e-10;
+  options.dual_tolerance = 1e-10;
+  options.update_state_every_iteration = true;
+  options.callbacks = {&recorder};
+  Solver::Summary summary;
+  Solve(options, &problem, &summary);
+  EXPECT_THAT(summary.message, SaysWhy(summary.termination_type));
+  ASSERT_TRUE(summary.IsSolutionUsable()) << summary.FullReport();
+  auto score = [&](const IterationSummary& row) {
+    return std::max(row.primal_infeasibility / options.primal_tolerance,
+                    row.dual_infeasibility / options.dual_tolerance);
+  };
+  size_t best = 0;
+  for (size_t i = 1; i < recorder.rows.size(); ++i) {
+    if (score(recorder.rows[i]) <= score(recorder.rows[best])) best = i;
+  }
+  // The user gets the best iterate and the Summary describes it.
+  EXPECT_EQ(x[0], recorder.states[best][0]);
+  EXPECT_EQ(x[1], recorder.states[best][1]);
+  EXPECT_EQ(summary.primal_infeasibility,
+            recorder.rows[best].primal_infeasibility);
+  EXPECT_EQ(summary.dual_infeasibility, recorder.rows[best].dual_infeasibility);
+  // Which is a good point: x = 0 and a multiplier that nearly certifies it
+  // (the default tolerances would accept it).
+  EXPECT_LT(std::hypot(x[0], x[1]), 1e-9);
+  EXPECT_LE(summary.dual_infeasibility, Solver::Options().dual_tolerance);
+  if (summary.termination_type != TerminationType::CONVERGENCE) {
+    EXPECT_THAT(summary.message, HasSubstr("The best iterate, iteration " +
+                                           std::to_string(best)));
+  }
 }
 
 }  // namespace

@@ -269,6 +269,110 @@ TEST(ProblemTest, SetMultipliersOfUnknownIdIsRecorded) {
   EXPECT_TRUE(other.IsValid(nullptr));
 }
 
+// r = x − (1, 2), and x0 + x1 = 1 after an inactive x0 ≤ 5: the solution
+// is x = (0, 1) with the equality's multiplier 1 (∇F + λ(1, 1) = 0).
+struct FromOneTwo {
+  template <typename T>
+  bool operator()(const T* x, T* r) const {
+    r[0] = x[0] - T(1.0);
+    r[1] = x[1] - T(2.0);
+    return true;
+  }
+};
+struct SumIsOne {
+  template <typename T>
+  bool operator()(const T* x, T* c) const {
+    c[0] = x[0] + x[1] - T(1.0);
+    return true;
+  }
+};
+struct FirstAtMostFive {
+  template <typename T>
+  bool operator()(const T* x, T* c) const {
+    c[0] = x[0] - T(5.0);
+    return true;
+  }
+};
+
+struct WarmStartedProblem {
+  WarmStartedProblem() {
+    problem.objective()->AddResidualBlock(
+        new ceres::AutoDiffCostFunction<FromOneTwo, 2, 2>(new FromOneTwo),
+        nullptr, x);
+    inequality = problem.AddInequalityConstraintBlock(
+        new AutoDiffFunction<FirstAtMostFive, 1, 2>(new FirstAtMostFive), x);
+    equality = problem.AddEqualityConstraintBlock(
+        new AutoDiffFunction<SumIsOne, 1, 2>(new SumIsOne), x);
+  }
+  void ExpectSolved() {
+    Solver::Summary summary;
+    Solve(Solver::Options(), &problem, &summary);
+    ASSERT_EQ(summary.termination_type, TerminationType::CONVERGENCE)
+        << summary.FullReport();
+    EXPECT_NEAR(x[0], 0.0, 1e-6);
+    EXPECT_NEAR(x[1], 1.0, 1e-6);
+    ASSERT_EQ(problem.GetMultipliers(equality).size(), 1u);
+    EXPECT_NEAR(problem.GetMultipliers(equality)[0], 1.0, 1e-6);
+  }
+  double x[2] = {3.0, -1.0};
+  Problem problem;
+  ConstraintBlockId inequality = nullptr;
+  ConstraintBlockId equality = nullptr;
+};
+
+// A rejected warm start fails every Solve until it is corrected, naming the
+// block (by the number other messages use) and the rule; the corrected call
+// is then used, and the problem solves as if the misuse never happened.
+TEST(ProblemTest, WrongSizeSetMultipliersIsCorrectedByAValidCall) {
+  WarmStartedProblem warm;
+  warm.problem.SetMultipliers(warm.equality, {1.0, 2.0});
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    Solver::Summary summary;
+    Solve(Solver::Options(), &warm.problem, &summary);
+    EXPECT_EQ(summary.termination_type, TerminationType::FAILURE);
+    EXPECT_THAT(summary.message,
+                AllOf(HasSubstr("SetMultipliers: constraint block #2 "
+                                "(EqualitySet)"),
+                      HasSubstr("2 multipliers given for a constraint block "
+                                "with 1 outputs"),
+                      HasSubstr("one multiplier per output")));
+    EXPECT_EQ(warm.x[0], 3.0);
+    EXPECT_EQ(warm.x[1], -1.0);
+  }
+  // A valid call on another block does not excuse this one.
+  warm.problem.SetMultipliers(warm.inequality, {0.0});
+  EXPECT_THAT(Errors(warm.problem), HasSubstr("constraint block #2"));
+
+  warm.problem.SetMultipliers(warm.equality, {0.75});
+  EXPECT_TRUE(warm.problem.IsValid(nullptr));
+  EXPECT_THAT(warm.problem.GetMultipliers(warm.equality), ElementsAre(0.75));
+  warm.ExpectSolved();
+}
+
+TEST(ProblemTest, NonFiniteSetMultipliersIsCorrectedByAValidCall) {
+  WarmStartedProblem warm;
+  warm.problem.SetMultipliers(warm.inequality,
+                              {std::numeric_limits<double>::quiet_NaN()});
+  EXPECT_THAT(Errors(warm.problem),
+              AllOf(HasSubstr("constraint block #1 (NegativeOrthantSet)"),
+                    HasSubstr("multiplier 0 is not finite")));
+  warm.problem.SetMultipliers(warm.inequality, {0.0});
+  EXPECT_TRUE(warm.problem.IsValid(nullptr));
+  warm.ExpectSolved();
+}
+
+TEST(ProblemTest, UnknownIdSetMultipliersIsClearedByTheNextValidCall) {
+  WarmStartedProblem warm;
+  Problem other;
+  double y[2] = {0.0, 0.0};
+  ConstraintBlockId foreign = other.AddEqualityConstraintBlock(new Scalar2, y);
+  warm.problem.SetMultipliers(foreign, {1.0});
+  EXPECT_THAT(Errors(warm.problem), HasSubstr("not a constraint block"));
+  warm.problem.SetMultipliers(warm.equality, {1.0});
+  EXPECT_TRUE(warm.problem.IsValid(nullptr));
+  warm.ExpectSolved();
+}
+
 // --- Ownership ---------------------------------------------------------------
 
 TEST(ProblemTest, TakesOwnershipOfFunctionsAndDeletesASharedSetOnce) {

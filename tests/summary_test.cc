@@ -219,6 +219,20 @@ TEST(Summary, IsSolutionUsable) {
     summary.termination_type = c.type;
     EXPECT_EQ(summary.IsSolutionUsable(), c.usable);
   }
+  // A FAILURE after the first step returns the best iterate; only
+  // FAILURE depends on the iterations.
+  for (const Case& c : {Case{TerminationType::CONVERGENCE, true},
+                        Case{TerminationType::NO_CONVERGENCE, true},
+                        Case{TerminationType::USER_SUCCESS, true},
+                        Case{TerminationType::INFEASIBLE, false},
+                        Case{TerminationType::FAILURE, true},
+                        Case{TerminationType::USER_FAILURE, false}}) {
+    SCOPED_TRACE(ToString(c.type));
+    Solver::Summary summary;
+    summary.termination_type = c.type;
+    summary.num_iterations = 7;
+    EXPECT_EQ(summary.IsSolutionUsable(), c.usable);
+  }
 }
 
 }  // namespace

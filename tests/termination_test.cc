@@ -6,6 +6,7 @@
 #include "termination.h"
 
 #include <chrono>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -348,6 +349,134 @@ TEST(Termination, StopsAtTheRoundingLevel) {
     EXPECT_THAT(termination.message(), HasSubstr("No progress"));
     EXPECT_THAT(termination.message(), HasSubstr("dual 1.00e-03"));
   }
+}
+
+// A failure before the first step returns nothing: the only iterate is the
+// start the user gave.
+TEST(Termination, FailureAtTheStartIsAFailure) {
+  TerminationOptions options;
+  Termination termination(options, Now());
+  termination.Record(Report(0, 1.0, 1e-7, 1e-7, 1e-7));
+  termination.Fail("Line search failed.");
+  EXPECT_EQ(termination.type(), TerminationType::FAILURE);
+  EXPECT_EQ(termination.message(), "Line search failed.");
+  EXPECT_FALSE(termination.returns_best());
+  Solver::Summary summary;
+  termination.WriteSummary(1.0, 0, 0, LinearSolverStatistics(), &summary);
+  EXPECT_FALSE(summary.IsSolutionUsable());
+}
+
+// A later failure returns the best iterate, the one with the smallest KKT
+// residuals relative to the tolerances (the later one on ties), and the
+// Summary describes it; the count of iterations is still all of them.
+TEST(Termination, LateFailureReturnsTheBestIterate) {
+  TerminationOptions options;
+  options.primal_tolerance = 1e-6;
+  options.dual_tolerance = 1e-4;
+  Termination termination(options, Now());
+  termination.Record(Report(0, 9.0, 1.0, 1.0, 1.0));
+  EXPECT_TRUE(termination.last_is_best());
+  // Scores max(primal/1e-6, dual/1e-4, complementarity/1e-6): 30, 20, 20.
+  termination.Record(Report(1, 3.0, 3e-5, 1e-4, 0.0));
+  termination.Record(Report(2, 2.0, 1e-6, 2e-3, 2e-5));
+  EXPECT_TRUE(termination.last_is_best());
+  termination.Record(Report(3, 1.0, 1e-3, 1e-1, 1e-3));
+  EXPECT_FALSE(termination.last_is_best());
+  EXPECT_EQ(termination.best_row(), 2);
+  termination.Fail("Numerical breakdown in the linear solver: inertia.");
+  EXPECT_EQ(termination.type(), TerminationType::FAILURE);
+  EXPECT_TRUE(termination.returns_best());
+  EXPECT_THAT(termination.message(),
+              HasSubstr("Numerical breakdown in the linear solver: inertia."));
+  EXPECT_THAT(termination.message(),
+              HasSubstr("The best iterate, iteration 2, is returned: primal "
+                        "1.00e-06, dual 2.00e-03, complementarity 2.00e-05"));
+  Solver::Summary summary;
+  termination.WriteSummary(9.0, 1, 4, LinearSolverStatistics(), &summary);
+  EXPECT_EQ(summary.termination_type, TerminationType::FAILURE);
+  EXPECT_EQ(summary.num_iterations, 3);
+  EXPECT_EQ(summary.final_cost, 2.0);
+  EXPECT_EQ(summary.primal_infeasibility, 1e-6);
+  EXPECT_EQ(summary.dual_infeasibility, 2e-3);
+  EXPECT_EQ(summary.complementarity, 2e-5);
+  EXPECT_TRUE(summary.IsSolutionUsable());
+}
+
+// A best iterate that met the tolerances makes the failure a CONVERGENCE,
+// and the message says both. (Converged ends the solve at such an
+// iterate, so only a caller that skipped it gets here.)
+TEST(Termination, LateFailureAfterAConvergedIterateIsConvergence) {
+  TerminationOptions options;
+  options.primal_tolerance = 1e-6;
+  options.dual_tolerance = 1e-6;
+  Termination termination(options, Now());
+  termination.Record(Report(0, 9.0, 1.0, 1.0, 1.0));
+  termination.Record(Report(1, 1.0, 6e-15, 5e-7, 0.0));
+  termination.Record(Report(2, 1.0, 1e-3, 1e-3, 1e-3));
+  termination.Fail("Numerical breakdown in the linear solver: inertia.");
+  EXPECT_EQ(termination.type(), TerminationType::CONVERGENCE);
+  EXPECT_THAT(termination.message(),
+              HasSubstr("Converged: iteration 1 met the tolerances (primal "
+                        "6.00e-15, dual 5.00e-07"));
+  EXPECT_THAT(termination.message(), HasSubstr("Numerical breakdown"));
+  Solver::Summary summary;
+  termination.WriteSummary(9.0, 1, 3, LinearSolverStatistics(), &summary);
+  EXPECT_EQ(summary.primal_infeasibility, 6e-15);
+  EXPECT_EQ(summary.dual_infeasibility, 5e-7);
+}
+
+// Non-finite residuals never make a row the best.
+TEST(Termination, NonFiniteRowsAreNeverTheBest) {
+  TerminationOptions options;
+  Termination termination(options, Now());
+  termination.Record(Report(0, 9.0, 1.0, 1.0, 1.0));
+  termination.Record(Report(1, 1.0, std::nan(""), 0.0, 0.0));
+  EXPECT_EQ(termination.best_row(), 0);
+}
+
+// The "No progress" stall returns the best iterate too: the iterates have
+// stopped improving, and the last one can be worse than an earlier one.
+TEST(Termination, NoProgressReturnsTheBestIterate) {
+  TerminationOptions options;
+  options.primal_tolerance = 1e-9;
+  options.dual_tolerance = 1e-9;
+  Termination termination(options, Now());
+  const int n = Termination::kRoundingLevelIterations;
+  bool stopped = false;
+  for (int k = 0; k <= n + 1 && !stopped; ++k) {
+    // Iteration 1 is the best: dual 1e-7; then dual 4 at the rounding level.
+    IterateReport report = Report(k, 1.0, 0.0, k == 1 ? 1e-7 : 4.0, 0.0);
+    report.x_norm = 1.0;
+    report.step.step_norm = k <= 1 ? 0.5 : 1e-17;
+    termination.Record(report);
+    stopped = termination.Converged(1.0, false) || termination.StopRequested();
+  }
+  ASSERT_TRUE(stopped);
+  EXPECT_EQ(termination.type(), TerminationType::NO_CONVERGENCE);
+  EXPECT_TRUE(termination.returns_best());
+  EXPECT_THAT(termination.message(), HasSubstr("No progress"));
+  EXPECT_THAT(termination.message(),
+              HasSubstr("The best iterate, iteration 1, is returned"));
+  Solver::Summary summary;
+  termination.WriteSummary(1.0, 1, 3, LinearSolverStatistics(), &summary);
+  EXPECT_EQ(summary.dual_infeasibility, 1e-7);
+}
+
+// At a budget the last iterate is returned: a continued solve starts there.
+TEST(Termination, BudgetReturnsTheLastIterate) {
+  TerminationOptions options;
+  options.max_num_iterations = 2;
+  Termination termination(options, Now());
+  termination.Record(Report(0, 1.0, 1e-3, 1e-3, 1e-3));
+  EXPECT_FALSE(termination.StopRequested());
+  termination.Record(Report(1, 1.0, 1e-4, 1e-4, 1e-4));
+  EXPECT_FALSE(termination.StopRequested());
+  termination.Record(Report(2, 1.0, 1e-2, 1e-2, 1e-2));
+  ASSERT_TRUE(termination.StopRequested());
+  EXPECT_FALSE(termination.returns_best());
+  Solver::Summary summary;
+  termination.WriteSummary(1.0, 1, 3, LinearSolverStatistics(), &summary);
+  EXPECT_EQ(summary.dual_infeasibility, 1e-2);
 }
 
 }  // namespace

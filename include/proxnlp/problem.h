@@ -148,7 +148,12 @@ class Problem {
   /// vector for an unknown or rejected id.
   std::vector<double> GetMultipliers(ConstraintBlockId id) const;
   /// Sets the multipliers used to start the next Solve (warm start). A vector
-  /// of the wrong size or with non-finite entries is a recorded misuse.
+  /// of the wrong size or with non-finite entries is rejected (the block
+  /// keeps its multipliers) and makes IsValid and Solve fail, naming the
+  /// block and the rule, until a valid call on the same block replaces it;
+  /// an id that is not a block of this problem does so until the next valid
+  /// SetMultipliers call. Unlike the Add* misuses, this one can be
+  /// corrected.
   void SetMultipliers(ConstraintBlockId id,
                       const std::vector<double>& multipliers);
 
@@ -159,8 +164,9 @@ class Problem {
   /// Number of accepted objective terms.
   int NumObjectiveTerms() const;
 
-  /// False if a misuse was recorded; `error` then says which block broke
-  /// which rule (all recorded misuses, one per line).
+  /// False if a misuse was recorded (and, for SetMultipliers, not yet
+  /// corrected); `error` then says which block broke which rule (all
+  /// recorded misuses, one per line).
   bool IsValid(std::string* error) const;
 
  private:

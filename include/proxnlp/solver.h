@@ -381,16 +381,35 @@ struct Solver {
     std::string BriefReport() const;
     /// Multi-line report in the layout of ceres::Solver::Summary::FullReport.
     std::string FullReport() const;
-    /// True for CONVERGENCE, NO_CONVERGENCE and USER_SUCCESS: the parameter
-    /// blocks hold the last iterate. Otherwise they hold their initial values.
+    /// Whether Solve wrote an iterate of the solve into the parameter
+    /// blocks and multipliers (true), or left them at their initial values
+    /// (false). By outcome:
+    /// - CONVERGENCE: true; the iterate met the tolerances (also when a
+    ///   failure came after it: the message then says so).
+    /// - NO_CONVERGENCE: true; at an iteration or time budget the last
+    ///   iterate, after the "No progress" stall the best one. It may be
+    ///   good enough: check primal_infeasibility and dual_infeasibility.
+    /// - USER_SUCCESS: true; the iterate the callback stopped at.
+    /// - FAILURE: true only when the failure (a Newton step, the line
+    ///   search, a derivative evaluation) came after the first step
+    ///   (num_iterations > 0): the best iterate seen, the one with the
+    ///   smallest KKT residuals relative to the tolerances, which the final
+    ///   values of this Summary describe. False for invalid options or
+    ///   problems, a failed evaluation at the start and a failure in the
+    ///   first iteration.
+    /// - INFEASIBLE, USER_FAILURE: false.
+    /// A control loop that must act on a solution checks
+    /// termination_type == CONVERGENCE; one that can act on a best effort
+    /// checks IsSolutionUsable() and the infeasibilities.
     bool IsSolutionUsable() const;
   };
 };
 
 /// Solves `problem` from the values in its parameter blocks and multipliers.
-/// On return the parameter blocks hold the solution when
-/// summary->IsSolutionUsable(), and their initial values otherwise; the
-/// multipliers (GetMultipliers) are updated likewise.
+/// On return the parameter blocks hold the iterate the solve returned when
+/// summary->IsSolutionUsable() (see there which one, for each outcome), and
+/// their initial values otherwise; the multipliers (GetMultipliers) are
+/// updated likewise.
 void Solve(const Solver::Options& options, Problem* problem,
            Solver::Summary* summary);
 
