@@ -44,6 +44,7 @@
 #include "common/forked_run.h"
 #include "gflags/gflags.h"
 #include "pose_graph/g2o_reader.h"
+#include "pose_graph/noisy_start.h"
 #include "pose_graph/pose_graph_problem.h"
 #include "pose_graph/pose_graph_residuals.h"
 #include "proxnlp/proxnlp.h"
@@ -91,6 +92,14 @@ DEFINE_bool(proxnlp_finite_difference_residual_hessians, false,
             "terms by finite differences of their Jacobians "
             "(expert.finite_difference_residual_hessians).");
 DEFINE_bool(progress, false, "Print the solvers' per-iteration output.");
+DEFINE_double(start_rotation_noise, 0.0,
+              "Big-noise start: the dataset's start re-chained as odometry "
+              "with this standard deviation (rad) of each step's rotation "
+              "error (0: the dataset's own start). See noisy_start.h.");
+DEFINE_double(start_translation_noise, 0.0,
+              "Big-noise start: standard deviation of each step's "
+              "translation error, relative to the step's length.");
+DEFINE_int32(start_noise_seed, 1, "Seed of the big-noise start.");
 DEFINE_bool(skip_ceres, false, "Constrained mode: skip the Ceres reference.");
 DEFINE_bool(skip_ipopt, false, "Constrained mode: skip IPOPT.");
 DEFINE_bool(ipopt_constraint_curvature, false,
@@ -204,11 +213,27 @@ bool LoadDataset(const std::string& name, Dataset* dataset,
   const std::string filename = FLAGS_data_dir + "/" + name + ".g2o";
   dataset->name = name;
   dataset->dimension = G2oDimension(filename, error);
+  StartNoise noise;
+  noise.rotation_sigma = FLAGS_start_rotation_noise;
+  noise.translation_sigma = FLAGS_start_translation_noise;
+  noise.seed = static_cast<uint64_t>(FLAGS_start_noise_seed);
+  const bool noisy = noise.rotation_sigma > 0.0 || noise.translation_sigma > 0.0;
+  if (noisy) {
+    char suffix[96];
+    std::snprintf(suffix, sizeof(suffix), " (noisy start %g rad, %g, seed %d)",
+                  noise.rotation_sigma, noise.translation_sigma,
+                  FLAGS_start_noise_seed);
+    dataset->name += suffix;
+  }
   if (dataset->dimension == 2) {
-    return ReadG2o(filename, &dataset->graph2d, error);
+    if (!ReadG2o(filename, &dataset->graph2d, error)) return false;
+    if (noisy) ChainNoisyOdometry(noise, &dataset->graph2d);
+    return true;
   }
   if (dataset->dimension == 3) {
-    return ReadG2o(filename, &dataset->graph3d, error);
+    if (!ReadG2o(filename, &dataset->graph3d, error)) return false;
+    if (noisy) ChainNoisyOdometry(noise, &dataset->graph3d);
+    return true;
   }
   return false;
 }
@@ -316,7 +341,7 @@ void RunUnconstrained(const std::vector<std::string>& names) {
     const SolveRecord& ceres_record = records[0];
     const SolveRecord& proxnlp_record = records[1];
     std::printf(
-        "| %s | %d | %d | %s | %s | %+.2e | %.2f | %.2f |\n", name.c_str(),
+        "| %s | %d | %d | %s | %s | %+.2e | %.2f | %.2f |\n", dataset.name.c_str(),
         dataset.num_poses(), dataset.num_edges(), Cell(ceres_record).c_str(),
         Cell(proxnlp_record).c_str(),
         (proxnlp_record.final_cost - ceres_record.final_cost) /
