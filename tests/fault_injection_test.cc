@@ -28,6 +28,7 @@ using testing::kHs71OptimalCost;
 using testing::kHs71Solution;
 using testing::kHs71Start;
 using testing::Recorder;
+using testing::StateRecorder;
 using testing::SaysWhy;
 
 void ExpectEveryRowFinite(const Recorder& recorder) {
@@ -583,24 +584,6 @@ struct ToTwoOne {
     r[1] = x[1] - T(1.0);
     return true;
   }
-};
-
-// Copies the user's parameter block at every iteration
-// (update_state_every_iteration), so that a test can tell which iterate the
-// user was given.
-class StateRecorder : public IterationCallback {
- public:
-  explicit StateRecorder(const double* x) : x_(x) {}
-  CallbackReturnType operator()(const IterationSummary& summary) override {
-    rows.push_back(summary);
-    states.push_back({x_[0], x_[1]});
-    return ceres::SOLVER_CONTINUE;
-  }
-  std::vector<IterationSummary> rows;
-  std::vector<std::vector<double>> states;
-
- private:
-  const double* x_;
 };
 
 TEST(FaultInjection, LateNumericalBreakdownReturnsTheBestIterate) {

@@ -21,6 +21,7 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::Not;
 using testing::SaysWhy;
+using testing::StateRecorder;
 
 // r = x − target, for a block of size N.
 template <int N>
@@ -496,22 +497,6 @@ struct Norm {
     c[0] = sqrt(x[0] * x[0] + x[1] * x[1]);
     return true;
   }
-};
-
-// Copies the user's parameter block at every iteration.
-class StateRecorder : public IterationCallback {
- public:
-  explicit StateRecorder(const double* x) : x_(x) {}
-  CallbackReturnType operator()(const IterationSummary& summary) override {
-    rows.push_back(summary);
-    states.push_back({x_[0], x_[1]});
-    return ceres::SOLVER_CONTINUE;
-  }
-  std::vector<IterationSummary> rows;
-  std::vector<std::vector<double>> states;
-
- private:
-  const double* x_;
 };
 
 TEST(Degenerate, NondifferentiableSolutionReturnsTheBestIterate) {

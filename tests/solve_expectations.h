@@ -26,6 +26,24 @@ class Recorder : public IterationCallback {
   std::vector<IterationSummary> rows;
 };
 
+// Records every IterationSummary and the user's two-coordinate parameter
+// block at that iteration (with update_state_every_iteration), so that a
+// test can tell which iterate the user was given.
+class StateRecorder : public IterationCallback {
+ public:
+  explicit StateRecorder(const double* x) : x_(x) {}
+  CallbackReturnType operator()(const IterationSummary& summary) override {
+    rows.push_back(summary);
+    states.push_back({x_[0], x_[1]});
+    return ceres::SOLVER_CONTINUE;
+  }
+  std::vector<IterationSummary> rows;
+  std::vector<std::vector<double>> states;
+
+ private:
+  const double* x_;
+};
+
 // The message of a solve that ended with `type` says why: the tolerance
 // met, the limit reached, that no feasible point was found, that a
 // callback asked, or (FAILURE) which block or term failed or was misused.
