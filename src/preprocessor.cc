@@ -83,6 +83,58 @@ Eigen::VectorXd GatherMultipliers(const Program& program) {
   return lambda;
 }
 
+// Reuses `kept` when it serves `program` with the same options (true), or
+// replaces it by a structure built for `program` (false). On a failure to
+// build, `kept` is left null and `error` says why.
+bool KeepOrBuildStructure(Program program,
+                          const EvaluatorOptions& evaluator_options,
+                          const KktSolverOptions& kkt_options,
+                          std::unique_ptr<SolveStructure>* kept,
+                          std::string* error) {
+  if (*kept != nullptr &&
+      SameEvaluatorOptions((*kept)->evaluator_options, evaluator_options) &&
+      SameKktSolverOptions((*kept)->kkt_options, kkt_options) &&
+      (*kept)->Serves(program)) {
+    (*kept)->evaluator->StartSolve();
+    (*kept)->kkt_solver->StartSolve();
+    return true;
+  }
+  // Whatever was kept no longer serves; it goes before a new one is built.
+  kept->reset();
+  auto built = std::make_unique<SolveStructure>(std::move(program));
+  built->evaluator_options = evaluator_options;
+  built->kkt_options = kkt_options;
+  built->evaluator =
+      std::make_unique<Evaluator>(built->program, evaluator_options);
+  built->kkt_solver =
+      KktSolver::Create(kkt_options, built->evaluator->hessian(),
+                        built->evaluator->jacobian(), error);
+  if (built->kkt_solver != nullptr) *kept = std::move(built);
+  return false;
+}
+
+// The first μ of a warm start. The first subproblem's multiplier estimate
+// λ0 + c/μ moves the given multipliers by c(x0)/μ: μ0 = ‖c(x0)‖/‖λ0‖
+// keeps that move within their size, trusting them as far as the start is
+// feasible, clamped to [warm_start_mu_init, mu_init] for conditioning.
+// `unscaled_c0` is c(x0) before the constraint scales; without it (no
+// evaluation at x0 was needed for the scaling), the floor.
+double WarmStartMu(const Solver::Options& options, const Program& program,
+                   const NlpScaling& scaling, const Eigen::VectorXd& lambda0,
+                   const Eigen::VectorXd* unscaled_c0) {
+  double mu0 = options.warm_start_mu_init;
+  if (unscaled_c0 != nullptr) {
+    Eigen::VectorXd c = *unscaled_c0;
+    if (scaling.constraint_scales().size() > 0) {
+      c.array() *= scaling.constraint_scales().array();
+    }
+    mu0 = ConstraintProjector(program).Violation(c) /
+          lambda0.lpNorm<Eigen::Infinity>();
+  }
+  return std::clamp(mu0, std::min(options.warm_start_mu_init, options.mu_init),
+                    options.mu_init);
+}
+
 }  // namespace
 
 MinimizerOptions TranslateMinimizerOptions(const Solver::Options& options,
@@ -193,31 +245,13 @@ bool Preprocess(const Solver::Options& options, Problem* problem,
       TranslateKktSolverOptions(options, out->linear_solver_type);
   std::unique_ptr<SolveStructure>& kept =
       ProblemAccess::Impl(*problem).solve_structure();
-  if (kept != nullptr &&
-      SameEvaluatorOptions(kept->evaluator_options, evaluator_options) &&
-      SameKktSolverOptions(kept->kkt_options, kkt_options) &&
-      kept->Serves(program)) {
-    kept->evaluator->StartSolve();
-    kept->kkt_solver->StartSolve();
-    out->structure_reused = true;
-    summary->structure_reused = true;
-  } else {
-    // Whatever was kept no longer serves; it goes before a new one is built.
-    kept.reset();
-    auto built = std::make_unique<SolveStructure>(std::move(program));
-    built->evaluator_options = evaluator_options;
-    built->kkt_options = kkt_options;
-    built->evaluator =
-        std::make_unique<Evaluator>(built->program, evaluator_options);
-    built->kkt_solver =
-        KktSolver::Create(kkt_options, built->evaluator->hessian(),
-                          built->evaluator->jacobian(), &reason);
-    if (built->kkt_solver == nullptr) {
-      *error = "Linear solver setup failed: " + reason;
-      return false;
-    }
-    kept = std::move(built);
+  out->structure_reused = KeepOrBuildStructure(
+      std::move(program), evaluator_options, kkt_options, &kept, &reason);
+  if (kept == nullptr) {
+    *error = "Linear solver setup failed: " + reason;
+    return false;
   }
+  summary->structure_reused = out->structure_reused;
   out->structure = kept.get();
   const Program& kept_program = kept->program;
   Evaluator& evaluator = *kept->evaluator;
@@ -260,26 +294,12 @@ bool Preprocess(const Solver::Options& options, Problem* problem,
   summary->num_scaled_constraints = out->scaling.num_scaled_constraints();
   summary->min_constraint_scale = out->scaling.min_constraint_scale();
   out->options = TranslateMinimizerOptions(options, out->scaling);
-  const double lambda0_norm =
-      out->lambda0.size() > 0 ? out->lambda0.lpNorm<Eigen::Infinity>() : 0.0;
-  if (lambda0_norm > 0.0) {
-    out->warm_start = true;
-    // The first subproblem's multiplier estimate λ0 + c/μ moves the given
-    // multipliers by c(x0)/μ: μ0 = ‖c(x0)‖/‖λ0‖ keeps that move within
-    // their size, trusting them as far as the start is feasible, clamped
-    // to [warm_start_mu_init, mu_init] for conditioning. Without an
-    // evaluation at x0 (no scaling decided there), the floor.
-    double mu0 = options.warm_start_mu_init;
-    if (evaluated_at_x0) {
-      Eigen::VectorXd c = evaluator.constraints();
-      if (out->scaling.constraint_scales().size() > 0) {
-        c.array() *= out->scaling.constraint_scales().array();
-      }
-      mu0 = ConstraintProjector(kept_program).Violation(c) / lambda0_norm;
-    }
-    out->options.outer_loop.mu_init =
-        std::clamp(mu0, std::min(options.warm_start_mu_init, options.mu_init),
-                   options.mu_init);
+  out->warm_start =
+      out->lambda0.size() > 0 && out->lambda0.lpNorm<Eigen::Infinity>() > 0.0;
+  if (out->warm_start) {
+    out->options.outer_loop.mu_init = WarmStartMu(
+        options, kept_program, out->scaling, out->lambda0,
+        evaluated_at_x0 ? &evaluator.constraints() : nullptr);
   }
   summary->warm_start = out->warm_start;
   return true;
