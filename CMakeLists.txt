@@ -78,6 +78,9 @@ if(PROXNLP_BUILD_TESTS)
       PROXNLP_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../shared/data")
     gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 60)
   endforeach()
+  # The BAL reader is benchmark code; its test compiles it in.
+  target_sources(bal_reader_test PRIVATE
+    ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/bundle_adjustment/bal_reader.cc)
   # The tests `scripts/test-sanitize --ci-subset` builds and runs: the units
   # most exposed to memory and arithmetic errors. One target, so that make
   # builds them in parallel (CMake's top-level Makefile is .NOTPARALLEL

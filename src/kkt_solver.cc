@@ -16,6 +16,7 @@
 #include "condensed_kkt_solver.h"
 #include "dense_ldlt_kkt_solver.h"
 #include "preconditioned_gmres.h"
+#include "schur_kkt_solver.h"
 #include "sparse_ldlt_kkt_solver.h"
 
 namespace proxnlp::internal {
@@ -47,7 +48,8 @@ bool AllFinite(const SparseMatrix& matrix) {
 bool ValidateOptions(const KktSolverOptions& options, std::string* error) {
   if (options.type != LinearSolverType::DENSE_LDLT &&
       options.type != LinearSolverType::SPARSE_LDLT &&
-      options.type != LinearSolverType::SPARSE_CHOLESKY) {
+      options.type != LinearSolverType::SPARSE_CHOLESKY &&
+      options.type != LinearSolverType::SPARSE_SCHUR) {
     *error = std::string("KktSolver: unsupported linear solver type ") +
              ToString(options.type) + " (AUTO must be resolved before).";
     return false;
@@ -199,6 +201,9 @@ std::unique_ptr<KktSolver> KktSolver::Create(const KktSolverOptions& options,
   }
   if (options.type == LinearSolverType::SPARSE_CHOLESKY) {
     return CreateCondensedKktSolver(options, hessian, jacobian, error);
+  }
+  if (options.type == LinearSolverType::SPARSE_SCHUR) {
+    return CreateSchurKktSolver(options, hessian, jacobian, error);
   }
   return CreateSparseLdltKktSolver(options, hessian, jacobian, error);
 }

@@ -4,6 +4,7 @@
 
 #include "bound_projection.h"
 #include "constraint_projector.h"
+#include "elimination_group.h"
 #include "finite_difference_hessian.h"
 #include "hard_bounds.h"
 #include "problem_impl.h"
@@ -151,9 +152,21 @@ LinearSolverType ResolveLinearSolverType(const Solver::Options& options,
   }
   const bool quasi_newton =
       options.hessian_approximation == HessianApproximation::BFGS;
-  return (quasi_newton || program.num_tangent + program.num_constraints <=
-                              options.expert.max_dense_kkt_size)
-             ? LinearSolverType::DENSE_LDLT
+  if (quasi_newton || program.num_tangent + program.num_constraints <=
+                          options.expert.max_dense_kkt_size) {
+    return LinearSolverType::DENSE_LDLT;
+  }
+  // Schur elimination pays when the reduced system is a small part of the
+  // whole (bundle adjustment: the cameras); a pose graph or a trajectory
+  // eliminates at most about half of its blocks, and the reduced system
+  // then has more fill than the condensed matrix itself. A problem whose
+  // blocks are all eliminable has no reduced system to speak of and keeps
+  // the plain Cholesky.
+  constexpr double kMinSchurEliminatedFraction = 0.8;
+  const int eliminable = EliminableTangentSize(program);
+  return eliminable < program.num_tangent &&
+                 eliminable >= kMinSchurEliminatedFraction * program.num_tangent
+             ? LinearSolverType::SPARSE_SCHUR
              : LinearSolverType::SPARSE_CHOLESKY;
 }
 

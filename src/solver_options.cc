@@ -99,7 +99,8 @@ bool IsKnown(LinearSolverType type) {
   return type == LinearSolverType::AUTO ||
          type == LinearSolverType::DENSE_LDLT ||
          type == LinearSolverType::SPARSE_LDLT ||
-         type == LinearSolverType::SPARSE_CHOLESKY;
+         type == LinearSolverType::SPARSE_CHOLESKY ||
+         type == LinearSolverType::SPARSE_SCHUR;
 }
 
 }  // namespace

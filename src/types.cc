@@ -47,6 +47,8 @@ const char* ToString(LinearSolverType type) {
       return "SPARSE_LDLT";
     case LinearSolverType::SPARSE_CHOLESKY:
       return "SPARSE_CHOLESKY";
+    case LinearSolverType::SPARSE_SCHUR:
+      return "SPARSE_SCHUR";
   }
   return "UNKNOWN";
 }

@@ -230,11 +230,13 @@ TEST_P(KktSolverTest, NearlySingularHessianIsRegularized) {
   ASSERT_NE(solver, nullptr);
   const KktStep step = SolveOrDie(solver.get(), p);
   EXPECT_EQ(step.stats.regularization, 1e-8);
-  // SPARSE_CHOLESKY cannot tell a singular H from curvature swamped by
-  // J_AᵀJ_A/μ: its nearly singular condensed factorisation sends the step
-  // to the full LDLᵀ, which then takes the same two trials.
-  EXPECT_EQ(step.stats.num_factorizations,
-            GetParam() == LinearSolverType::SPARSE_CHOLESKY ? 3 : 2);
+  // SPARSE_CHOLESKY and SPARSE_SCHUR cannot tell a singular H from
+  // curvature swamped by J_AᵀJ_A/μ: a nearly singular condensed
+  // factorisation sends the step to the full LDLᵀ, which then takes the
+  // same two trials.
+  const bool condensed = GetParam() == LinearSolverType::SPARSE_CHOLESKY ||
+                         GetParam() == LinearSolverType::SPARSE_SCHUR;
+  EXPECT_EQ(step.stats.num_factorizations, condensed ? 3 : 2);
   EXPECT_LE(RelativeResidual(p, 1e-8, step), 1e-13);
   EXPECT_LE(step.dx.lpNorm<Eigen::Infinity>(), 10.0);
 }
@@ -578,7 +580,8 @@ INSTANTIATE_TEST_SUITE_P(
     Types, KktSolverTest,
     ::testing::Values(LinearSolverType::DENSE_LDLT,
                       LinearSolverType::SPARSE_LDLT,
-                      LinearSolverType::SPARSE_CHOLESKY),
+                      LinearSolverType::SPARSE_CHOLESKY,
+                      LinearSolverType::SPARSE_SCHUR),
     [](const ::testing::TestParamInfo<LinearSolverType>& param_info) {
       return std::string(ToString(param_info.param));
     });

@@ -49,7 +49,7 @@ struct Solver {
 
       /// With LinearSolverType::AUTO, problems with at most this many
       /// tangent variables plus constraint outputs use DENSE_LDLT, larger
-      /// ones SPARSE_CHOLESKY.
+      /// ones SPARSE_SCHUR or SPARSE_CHOLESKY (LinearSolverType::AUTO).
       int max_dense_kkt_size = 200;
       /// Smallest nonzero regularisation δ, added to the Hessian when the
       /// KKT matrix shows it is not positive definite on the constraints'

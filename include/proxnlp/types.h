@@ -43,8 +43,10 @@ enum class HessianApproximation {
 
 /// How the Newton system is solved.
 enum class LinearSolverType {
-  /// DENSE_LDLT for small problems, SPARSE_CHOLESKY otherwise (and always
-  /// DENSE_LDLT with BFGS).
+  /// DENSE_LDLT for small problems (and always with BFGS); otherwise
+  /// SPARSE_SCHUR when the blocks it can eliminate hold at least 80% of the
+  /// tangent dimension (bundle adjustment), SPARSE_CHOLESKY when they do not
+  /// (pose graphs, trajectories).
   AUTO,
   /// Dense LDLᵀ factorisation (Eigen) of the KKT matrix.
   DENSE_LDLT,
@@ -61,6 +63,15 @@ enum class LinearSolverType {
   /// at that μ or below, is solved by SPARSE_LDLT of the full KKT matrix
   /// instead; Summary counts both kinds of solve.
   SPARSE_CHOLESKY,
+  /// The condensed system of SPARSE_CHOLESKY solved by Schur-complement
+  /// elimination, as Ceres's SPARSE_SCHUR solves bundle adjustment: the
+  /// parameter blocks that share no residual block, constraint block or
+  /// objective term with each other (the points; a constraint on a single
+  /// point keeps it in the group) are found automatically and eliminated by
+  /// the inverses of their small diagonal blocks, and the reduced system of
+  /// the other blocks (the cameras) is factored by CHOLMOD. The inertia
+  /// test, refinement and the fallback on SPARSE_LDLT are SPARSE_CHOLESKY's.
+  SPARSE_SCHUR,
 };
 
 /// The enumerator's name, e.g. "CONVERGENCE"; "UNKNOWN" for a value
