@@ -1,5 +1,7 @@
 # Bundle adjustment: proxnlp vs ceres::Solve on synthetic BAL-shaped problems
-# with a Huber loss (one translation unit: autodiff of one reprojection
-# residual and one baseline constraint).
-add_executable(bundle_adjustment_benchmark bundle_adjustment_benchmark.cc)
-target_link_libraries(bundle_adjustment_benchmark PRIVATE proxnlp gflags)
+# (or a BAL file) with a Huber loss, unconstrained and with rig, plane and
+# height constraints; each solve in a forked child for its peak memory.
+add_executable(bundle_adjustment_benchmark bundle_adjustment_benchmark.cc
+  bal_reader.cc)
+target_link_libraries(bundle_adjustment_benchmark PRIVATE
+  proxnlp_benchmark_common)
