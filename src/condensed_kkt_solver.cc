@@ -35,6 +35,7 @@ class CondensedSystemSolver final : public KktSolverBase {
       return false;
     }
     pattern_.Relocate(entry_positions);
+    pattern_.ReleasePattern();
     return true;
   }
 

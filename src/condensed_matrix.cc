@@ -37,6 +37,7 @@ CondensedMatrixPattern::CondensedMatrixPattern(const SparseMatrix& hessian,
       hessian_to_matrix_[k] = k;
     }
     pair_starts_.assign(1, 0);
+    num_entries_ = static_cast<int>(rows_.size());
     return;
   }
   // J's entries grouped by row, each as (column, index in J's values).
@@ -109,6 +110,12 @@ CondensedMatrixPattern::CondensedMatrixPattern(const SparseMatrix& hessian,
   for (size_t p = 0; p < pair_keys.size(); ++p) {
     pair_to_matrix_[p] = position(pair_keys[p]);
   }
+  num_entries_ = static_cast<int>(rows_.size());
+}
+
+void CondensedMatrixPattern::ReleasePattern() {
+  std::vector<int>().swap(column_starts_);
+  std::vector<int>().swap(rows_);
 }
 
 void CondensedMatrixPattern::Relocate(const std::vector<int>& positions) {

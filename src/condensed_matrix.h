@@ -25,11 +25,15 @@ class CondensedMatrixPattern {
   // S's lower triangle in CSC form: sorted rows, diagonal included.
   const std::vector<int>& column_starts() const { return column_starts_; }
   const std::vector<int>& rows() const { return rows_; }
-  int num_entries() const { return static_cast<int>(rows_.size()); }
+  int num_entries() const { return num_entries_; }
 
   // Replaces entry k of the pattern by `positions[k]` in the value array
   // that Assemble writes (e.g. a factorisation's own layout).
   void Relocate(const std::vector<int>& positions);
+
+  // Frees column_starts() and rows(), which only the symbolic analysis
+  // needs; num_entries() and Assemble stay valid.
+  void ReleasePattern();
 
   // Adds H + J_Aᵀ J_A / μ (the rows with mask[i] ≠ 0) to `values`, which
   // must be zero where S's entries go; `hessian` and `jacobian` have the
@@ -39,6 +43,7 @@ class CondensedMatrixPattern {
 
  private:
   int num_columns_ = 0;
+  int num_entries_ = 0;
   std::vector<int> column_starts_;
   std::vector<int> rows_;
   // Position in the value array of each of H's entries.

@@ -449,7 +449,10 @@ bool SchurSystemSolver::Initialize(std::string* error) {
     }
   }
 
-  if (num_reduced_ == 0) return true;
+  if (num_reduced_ == 0) {
+    pattern_.ReleasePattern();
+    return true;
+  }
   // R's scalar lower triangle, column by column of the reduced numbering.
   std::vector<int> reduced_column_starts(1, 0);
   std::vector<int> reduced_rows;
@@ -483,6 +486,7 @@ bool SchurSystemSolver::Initialize(std::string* error) {
   for (size_t k = 0; k < sources.size(); ++k) {
     cholmod_sources_[entry_positions[k]] = sources[k];
   }
+  pattern_.ReleasePattern();
   return true;
 }
 

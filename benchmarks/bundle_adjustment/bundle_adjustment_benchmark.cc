@@ -36,7 +36,7 @@
 // linear solver proxnlp used).
 //
 // Usage:
-//   bundle_adjustment_benchmark [--sizes=10x1000,20x4000,40x10000]
+//   bundle_adjustment_benchmark [--sizes=8x500,12x1000,16x2000]
 //       [--bal_file=problem.txt] [--variants=none,baseline,...]
 //       [--proxnlp_linear_solver=AUTO] [--repetitions=1] [--progress]
 
@@ -57,7 +57,7 @@
 #include "gflags/gflags.h"
 #include "proxnlp/proxnlp.h"
 
-DEFINE_string(sizes, "10x1000,20x4000,40x10000",
+DEFINE_string(sizes, "8x500,12x1000,16x2000",
               "Comma-separated synthetic sizes, cameras x points (at least 3 "
               "cameras each), e.g. 100x50000.");
 DEFINE_string(bal_file, "",
