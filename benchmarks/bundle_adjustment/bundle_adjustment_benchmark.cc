@@ -54,6 +54,7 @@
 #include "bundle_adjustment/bal_reader.h"
 #include "ceres/rotation.h"
 #include "common/forked_run.h"
+#include "common/timed_solve.h"
 #include "gflags/gflags.h"
 #include "proxnlp/proxnlp.h"
 
@@ -348,11 +349,6 @@ void BuildObjective(Scene* scene, bool second_order, ceres::Problem* problem) {
 // --- Constraints and solves
 // ----------------------------------------------------------
 
-double SecondsSince(std::chrono::steady_clock::time_point begin) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin)
-      .count();
-}
-
 // The rig's relative pose: with p_b = R_rel p_a + t_rel mapping camera a's
 // frame into camera b's, the vector part of q_true⁻¹ q_rel (zero exactly
 // when the rotations agree, near them) and t_rel − t_true: six equalities.
@@ -478,18 +474,7 @@ void SolveWithCeres(const std::string& solver, Scene* scene,
   options.function_tolerance = FLAGS_ceres_function_tolerance;
   options.minimizer_progress_to_stdout = FLAGS_progress;
   ceres::Solver::Summary summary;
-  const auto begin = std::chrono::steady_clock::now();
-  ceres::Solve(options, &problem, &summary);
-  record->wall_time_in_seconds = SecondsSince(begin);
-  record->final_cost = summary.final_cost;
-  record->num_iterations =
-      summary.num_successful_steps + summary.num_unsuccessful_steps;
-  record->converged = summary.termination_type == ceres::CONVERGENCE;
-  record->linear_solver_time_in_seconds =
-      summary.linear_solver_time_in_seconds;
-  record->evaluation_time_in_seconds =
-      summary.residual_evaluation_time_in_seconds +
-      summary.jacobian_evaluation_time_in_seconds;
+  TimedSolve(options, &problem, &summary, record);
   SetStatus(ceres::TerminationTypeToString(summary.termination_type), record);
 }
 
@@ -548,17 +533,8 @@ void SolveWithProxnlp(const std::string& variant, const Truth& truth,
     }
   }
   Solver::Summary summary;
-  const auto begin = std::chrono::steady_clock::now();
-  Solve(options, &problem, &summary);
-  record->wall_time_in_seconds = SecondsSince(begin);
-  record->final_cost = summary.final_cost;
-  record->num_iterations = summary.num_iterations;
-  record->converged = summary.termination_type == TerminationType::CONVERGENCE;
+  TimedSolve(options, &problem, &summary, record);
   record->max_violation = MaxViolation(variant, truth, scene);
-  record->linear_solver_time_in_seconds =
-      summary.linear_solver_time_in_seconds;
-  record->evaluation_time_in_seconds = summary.evaluation_time_in_seconds;
-  record->num_factorizations = summary.num_factorizations;
   SetStatus(std::string(ToString(summary.termination_type)) + " " +
                 ToString(summary.linear_solver_type_used),
             record);

@@ -6,7 +6,7 @@ if(PkgConfig_FOUND)
   pkg_check_modules(IPOPT IMPORTED_TARGET ipopt)
 endif()
 
-add_library(proxnlp_benchmark_common STATIC forked_run.cc)
+add_library(proxnlp_benchmark_common STATIC forked_run.cc timed_solve.cc)
 target_include_directories(proxnlp_benchmark_common PUBLIC
   ${PROJECT_SOURCE_DIR}/benchmarks)
 target_link_libraries(proxnlp_benchmark_common PUBLIC proxnlp gflags)

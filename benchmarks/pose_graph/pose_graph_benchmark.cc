@@ -42,6 +42,7 @@
 
 #include "ceres/ceres.h"
 #include "common/forked_run.h"
+#include "common/timed_solve.h"
 #include "gflags/gflags.h"
 #include "pose_graph/g2o_reader.h"
 #include "pose_graph/noisy_start.h"
@@ -116,11 +117,6 @@ const std::vector<std::string> kUnconstrainedDatasets = {
 const std::vector<std::string> kConstrainedDatasets = {"sphere2500",
                                                        "parking-garage"};
 
-double SecondsSince(std::chrono::steady_clock::time_point begin) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin)
-      .count();
-}
-
 bool ParseLinearSolver(const std::string& name, LinearSolverType* type) {
   for (int k = 0; k < 16; ++k) {
     const auto candidate = static_cast<LinearSolverType>(k);
@@ -147,13 +143,7 @@ void RunCeres(ceres::Problem* problem, SolveRecord* record) {
   options.logging_type =
       FLAGS_progress ? ceres::PER_MINIMIZER_ITERATION : ceres::SILENT;
   ceres::Solver::Summary summary;
-  const auto begin = std::chrono::steady_clock::now();
-  ceres::Solve(options, problem, &summary);
-  record->wall_time_in_seconds = SecondsSince(begin);
-  record->final_cost = summary.final_cost;
-  record->num_iterations =
-      summary.num_successful_steps + summary.num_unsuccessful_steps;
-  record->converged = summary.termination_type == ceres::CONVERGENCE;
+  TimedSolve(options, problem, &summary, record);
   SetStatus(ceres::TerminationTypeToString(summary.termination_type), record);
 }
 
@@ -177,12 +167,7 @@ Solver::Options ProxnlpOptions() {
 
 void RunProxnlp(Problem* problem, SolveRecord* record) {
   Solver::Summary summary;
-  const auto begin = std::chrono::steady_clock::now();
-  Solve(ProxnlpOptions(), problem, &summary);
-  record->wall_time_in_seconds = SecondsSince(begin);
-  record->final_cost = summary.final_cost;
-  record->num_iterations = summary.num_iterations;
-  record->converged = summary.termination_type == TerminationType::CONVERGENCE;
+  TimedSolve(ProxnlpOptions(), problem, &summary, record);
   SetStatus(std::string(ToString(summary.termination_type)) + "/" +
                 ToString(summary.linear_solver_type_used),
             record);

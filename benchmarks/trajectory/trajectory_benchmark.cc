@@ -33,6 +33,7 @@
 
 #include "ceres/problem.h"
 #include "common/forked_run.h"
+#include "common/timed_solve.h"
 #include "gflags/gflags.h"
 #include "proxnlp/proxnlp.h"
 #include "trajectory/swing_up_problem.h"
@@ -59,11 +60,6 @@ DEFINE_bool(progress, false, "Print the solvers' per-iteration output.");
 
 namespace proxnlp::benchmarks {
 namespace {
-
-double SecondsSince(std::chrono::steady_clock::time_point begin) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin)
-      .count();
-}
 
 std::vector<int> ParseList(const std::string& text) {
   std::vector<int> values;
@@ -104,16 +100,8 @@ void RunProxnlp(int n, SolveRecord* record) {
   options.num_threads = FLAGS_num_threads;
   options.minimizer_progress_to_stdout = FLAGS_progress;
   Solver::Summary summary;
-  const auto begin = std::chrono::steady_clock::now();
-  Solve(options, &problem, &summary);
-  record->wall_time_in_seconds = SecondsSince(begin);
-  record->final_cost = summary.final_cost;
-  record->num_iterations = summary.num_iterations;
-  record->converged = summary.termination_type == TerminationType::CONVERGENCE;
+  TimedSolve(options, &problem, &summary, record);
   record->max_violation = swing_up.MaxViolation();
-  record->evaluation_time_in_seconds = summary.evaluation_time_in_seconds;
-  record->linear_solver_time_in_seconds = summary.linear_solver_time_in_seconds;
-  record->num_factorizations = summary.num_factorizations;
   char status[64];
   std::snprintf(status, sizeof(status), "%s/%s, end err %.1e",
                 ToString(summary.termination_type),
