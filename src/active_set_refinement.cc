@@ -7,8 +7,10 @@ namespace proxnlp::internal {
 void RefineActiveSet(const NewtonStepOptions& options, const NewtonStep& newton,
                      const MeritFunction& merit, const Subproblem& subproblem,
                      const Iterate& iterate, Eigen::VectorXd* dx,
-                     Eigen::VectorXd* dlambda) {
+                     Eigen::VectorXd* dlambda, ActiveSetWorkspace* workspace) {
   using Vector = Eigen::VectorXd;
+  ActiveSetWorkspace local;
+  ActiveSetWorkspace& w = workspace != nullptr ? *workspace : local;
   ConstraintProjector& projector = merit.projector();
   const HardBounds& bounds = merit.bounds();
   const std::vector<bool>& active = iterate.shifted.active;
@@ -21,16 +23,19 @@ void RefineActiveSet(const NewtonStepOptions& options, const NewtonStep& newton,
       system.jacobian(merit.evaluator().jacobian());
   KktSolver* kkt = newton.kkt();
 
-  const Vector first_dx = *dx;
-  const Vector first_dlambda = *dlambda;
-  std::vector<bool> model_active = active;
+  w.first_dx = *dx;
+  w.first_dlambda = *dlambda;
+  std::vector<bool>& model_active = w.model_active;
+  model_active = active;
   bool refined = false;
   for (int round = 1; round <= max_rounds; ++round) {
-    const Vector shift = jacobian * *dx;
-    const Vector predicted = iterate.shifted.shifted + shift;
-    std::vector<bool> next_active;
+    Vector& shift = w.shift;
+    shift.noalias() = jacobian * *dx;
+    Vector& predicted = w.predicted;
+    predicted = iterate.shifted.shifted + shift;
+    std::vector<bool>& next_active = w.next_active;
     projector.ComputeProxActiveSet(predicted, mu, &next_active);
-    Vector normal;
+    Vector& normal = w.normal;
     projector.ProxResidual(predicted, mu, &normal);
     bounds.ClearRows(&next_active, &normal);
     if (next_active == model_active) break;
@@ -38,16 +43,19 @@ void RefineActiveSet(const NewtonStepOptions& options, const NewtonStep& newton,
     int changed = 0;
     for (int i = 0; i < m; ++i) changed += model_active[i] != active[i];
     if (changed > options.max_num_active_set_changes) break;
-    Vector r_x, r_lambda;
-    ComputeNewtonResiduals(merit, subproblem, iterate, model_active,
-                           normal / mu, shift, &r_x, &r_lambda);
+    Vector& r_x = w.r_x;
+    Vector& r_lambda = w.r_lambda;
+    w.plus = normal / mu;
+    ComputeNewtonResiduals(merit, subproblem, iterate, model_active, w.plus,
+                           shift, &r_x, &r_lambda, &w.residual_multipliers);
     bounds.ZeroBindingCoordinates(&r_x);
     // k changed rows are a change of rank ≤ 2k of the matrix the solver
     // has factored, so GMRES preconditioned by that factor solves the round
     // in at most 2k + 1 products (exact arithmetic), with no new
     // factorisation (a refactorisation per round cost more than it saved
     // on the pose graphs).
-    Vector round_dx, round_dlambda;
+    Vector& round_dx = w.round_dx;
+    Vector& round_dlambda = w.round_dlambda;
     if (!kkt->SolveWithLastFactorization(
             system.hessian(), jacobian, model_active, mu, r_x, r_lambda,
             changed + options.max_num_active_set_changes, &round_dx,
@@ -58,10 +66,12 @@ void RefineActiveSet(const NewtonStepOptions& options, const NewtonStep& newton,
     // the step, (H + δI + J_AᵀJ_A/μ) positive on dx. GMRES leaves the
     // binding coordinates at rounding level; they are fixed.
     bounds.ZeroBindingCoordinates(&round_dx);
-    const Vector j_dx = jacobian * round_dx;
+    Vector& j_dx = w.j_dx;
+    j_dx.noalias() = jacobian * round_dx;
+    w.h_dx.noalias() =
+        system.hessian().selfadjointView<Eigen::Lower>() * round_dx;
     double curvature =
-        round_dx.dot(system.hessian().selfadjointView<Eigen::Lower>() *
-                     round_dx) +
+        round_dx.dot(w.h_dx) +
         kkt->last_factorization_regularization() * round_dx.squaredNorm();
     for (int i = 0; i < m; ++i) {
       if (model_active[i]) curvature += j_dx[i] * j_dx[i] / mu;
@@ -81,8 +91,8 @@ void RefineActiveSet(const NewtonStepOptions& options, const NewtonStep& newton,
   if (refined &&
       !(merit.DirectionalDerivative(subproblem, iterate.shifted, iterate.lambda,
                                     iterate.x, *dx, *dlambda) < 0.0)) {
-    *dx = first_dx;
-    *dlambda = first_dlambda;
+    *dx = w.first_dx;
+    *dlambda = w.first_dlambda;
   }
 }
 

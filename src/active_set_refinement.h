@@ -10,6 +10,8 @@
 #ifndef PROXNLP_SRC_ACTIVE_SET_REFINEMENT_H_
 #define PROXNLP_SRC_ACTIVE_SET_REFINEMENT_H_
 
+#include <vector>
+
 #include "Eigen/Core"
 #include "merit_function.h"
 #include "minimizer_options.h"
@@ -22,10 +24,31 @@ namespace proxnlp::internal {
 // linearised end, up to options.max_num_active_set_iterations times. Blocks
 // with a dense Π_N Jacobian are not refined. The result is a descent
 // direction of the merit; otherwise the step is left as it was.
+// The vectors RefineActiveSet works in, kept by the minimizer so that a
+// Newton iteration allocates nothing once the sizes are known.
+struct ActiveSetWorkspace {
+  Eigen::VectorXd first_dx;
+  Eigen::VectorXd first_dlambda;
+  std::vector<bool> model_active;
+  std::vector<bool> next_active;
+  Eigen::VectorXd shift;
+  Eigen::VectorXd predicted;
+  Eigen::VectorXd normal;
+  Eigen::VectorXd plus;
+  Eigen::VectorXd r_x;
+  Eigen::VectorXd r_lambda;
+  Eigen::VectorXd residual_multipliers;
+  Eigen::VectorXd round_dx;
+  Eigen::VectorXd round_dlambda;
+  Eigen::VectorXd j_dx;
+  Eigen::VectorXd h_dx;
+};
+
 void RefineActiveSet(const NewtonStepOptions& options, const NewtonStep& newton,
                      const MeritFunction& merit, const Subproblem& subproblem,
                      const Iterate& iterate, Eigen::VectorXd* dx,
-                     Eigen::VectorXd* dlambda);
+                     Eigen::VectorXd* dlambda,
+                     ActiveSetWorkspace* workspace = nullptr);
 
 }  // namespace proxnlp::internal
 

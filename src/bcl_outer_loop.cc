@@ -13,6 +13,8 @@ BclOuterLoop::BclOuterLoop(const OuterLoopOptions& options,
   subproblem_.mu = options_.mu_init;
   subproblem_.lambda_e = lambda0;
   subproblem_.x_e = x0;
+  shifted_.resize(lambda0.size());
+  projected_shift_.resize(lambda0.size());
   ResetTolerances();
 }
 
@@ -29,10 +31,10 @@ BclOuterLoop::Outcome BclOuterLoop::Update(const ConstraintProjector& projector,
                                            const Vector& x) {
   ++num_outer_iterations_;
   double& mu = subproblem_.mu;
-  Vector projected_shift;
-  projector.Prox(c + mu * estimate, mu, &projected_shift);
-  const Vector gap = c - projected_shift;
-  const double progress = InfNorm(gap);
+  shifted_ = c + mu * estimate;
+  projector.Prox(shifted_, mu, &projected_shift_);
+  projected_shift_ -= c;
+  const double progress = InfNorm(projected_shift_);
   const double previous_progress = last_progress_;
   last_progress_ = progress;
   if (progress <= eta_) {

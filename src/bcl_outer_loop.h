@@ -61,6 +61,10 @@ class BclOuterLoop {
   // The progress measure at the last outer iteration.
   double last_progress_ = std::numeric_limits<double>::infinity();
   int num_outer_iterations_ = 0;
+  // Update's c + μ·estimate and its prox (members, so that an update
+  // allocates nothing).
+  Vector shifted_;
+  Vector projected_shift_;
 };
 
 }  // namespace proxnlp::internal

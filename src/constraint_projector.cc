@@ -54,9 +54,8 @@ void ConstraintProjector::ComputeActiveSet(const Eigen::VectorXd& z,
 
 double ConstraintProjector::Violation(const Eigen::VectorXd& c) const {
   if (c.size() == 0) return 0.0;
-  Eigen::VectorXd normal;
-  ProjectOnNormalCone(c, &normal);
-  return normal.lpNorm<Eigen::Infinity>();
+  ProjectOnNormalCone(c, &violation_normal_);
+  return violation_normal_.lpNorm<Eigen::Infinity>();
 }
 
 void ConstraintProjector::Prox(const Eigen::VectorXd& z, double mu,

@@ -73,6 +73,9 @@ class ConstraintProjector {
   std::vector<DenseBlock> dense_blocks_;
   // Scratch for the sets' bool* interface (std::vector<bool> has no data()).
   std::unique_ptr<bool[]> active_buffer_;
+  // Violation's projection, kept so that it allocates nothing (the
+  // projector is used by one thread).
+  mutable Eigen::VectorXd violation_normal_;
 };
 
 }  // namespace proxnlp::internal

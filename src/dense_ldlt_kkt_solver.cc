@@ -89,7 +89,7 @@ class DenseLdltKktSolver final : public KktSolverBase {
 
   bool SolveInPlace(const SparseMatrix& /*jacobian*/, Vector* b) override {
     if (!condensed_) {
-      *b = ldlt_.solve(*b);
+      ldlt_.solveInPlace(*b);
       return true;
     }
     // K z = b through S: S z_x = b_x + J_Aᵀ b_λ/μ, z_λ = (J_A z_x − b_λ)/μ.

@@ -483,20 +483,24 @@ bool Evaluator::EvaluateBlocks(const double* x, bool derivatives,
           }
         });
   }
-  // Blocks go to the threads in chunks that share one scratch space (a
-  // local, so that a user function may itself run a solve).
+  // Blocks go to the threads in chunks that share one scratch space.
   constexpr int kBlocksPerChunk = 32;
   const int num_blocks = static_cast<int>(blocks_.size());
-  ParallelFor(
-      options_.num_threads,
-      (num_blocks + kBlocksPerChunk - 1) / kBlocksPerChunk, [&](int chunk) {
-        Scratch scratch;
-        const int end = std::min(num_blocks, (chunk + 1) * kBlocksPerChunk);
-        for (int i = chunk * kBlocksPerChunk; i < end; ++i) {
-          block_ok_[i] =
-              EvaluateBlock(i, x, derivatives, multipliers, &scratch) ? 1 : 0;
-        }
-      });
+  const int num_chunks = (num_blocks + kBlocksPerChunk - 1) / kBlocksPerChunk;
+  if (static_cast<int>(chunk_scratch_.size()) != num_chunks) {
+    chunk_scratch_.resize(num_chunks);
+    for (auto& scratch : chunk_scratch_) {
+      if (scratch == nullptr) scratch = std::make_unique<Scratch>();
+    }
+  }
+  ParallelFor(options_.num_threads, num_chunks, [&](int chunk) {
+    Scratch* scratch = chunk_scratch_[chunk].get();
+    const int end = std::min(num_blocks, (chunk + 1) * kBlocksPerChunk);
+    for (int i = chunk * kBlocksPerChunk; i < end; ++i) {
+      block_ok_[i] =
+          EvaluateBlock(i, x, derivatives, multipliers, scratch) ? 1 : 0;
+    }
+  });
   bool all_ok = true;
   for (size_t i = 0; i < blocks_.size(); ++i) {
     if (!block_ok_[i]) {

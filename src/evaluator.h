@@ -158,6 +158,11 @@ class Evaluator {
 
   // EXACT: the retractions' curvature term (null when no Plus is curved).
   std::unique_ptr<ManifoldCurvature> curvature_;
+  // One scratch space per chunk of blocks (EvaluateBlocks), kept from one
+  // evaluation to the next so that an evaluation allocates nothing once
+  // each chunk has seen its blocks' sizes; a chunk runs on one thread at a
+  // time.
+  std::vector<std::unique_ptr<Scratch>> chunk_scratch_;
 
   BlockSparsePattern hessian_pattern_;
   BlockSparsePattern jacobian_pattern_;

@@ -7,7 +7,15 @@ HardBounds::HardBounds(const Program& program, bool enabled)
       enabled_(enabled && !box_.empty()),
       only_bound_rows_(enabled_ &&
                        program.num_constraints ==
-                           static_cast<int>(box_.coordinates().size())) {}
+                           static_cast<int>(box_.coordinates().size())) {
+  // The buffers at their sizes now, so that no iteration allocates them.
+  const size_t num_coordinates = box_.coordinates().size();
+  binding_.reserve(num_coordinates);
+  binding_changes_.reserve(num_coordinates);
+  is_binding_.reserve(num_coordinates);
+  next_binding_.reserve(num_coordinates);
+  if (enabled_) lagrangian_gradient_.resize(program.num_tangent);
+}
 
 bool HardBounds::Project(Vector* x) const {
   return enabled_ && box_.Project(x);
@@ -31,7 +39,8 @@ void HardBounds::FillMultipliers(const Vector& x, const Vector& gradient,
                                  Vector* lambda) const {
   if (!enabled_) return;
   ZeroRows(lambda);
-  Vector g = gradient;
+  Vector& g = lagrangian_gradient_;
+  g = gradient;
   g.noalias() += jacobian.transpose() * *lambda;
   for (const Coordinate& k : box_.coordinates()) {
     if (PointsOut(k, x, -g[k.tangent])) (*lambda)[k.row] = -g[k.tangent];
@@ -79,9 +88,11 @@ bool HardBounds::UpdateBindingSetFromStep(const Vector& x, const Vector& dx,
   // Before any ComputeBindingSet (or after set_binding), no coordinate has
   // changed yet.
   binding_changes_.resize(coordinates.size(), 0);
-  std::vector<bool> is_binding(coordinates.size(), false);
+  std::vector<bool>& is_binding = is_binding_;
+  is_binding.assign(coordinates.size(), false);
   for (int index : binding_) is_binding[index] = true;
-  std::vector<int> next;
+  std::vector<int>& next = next_binding_;
+  next.clear();
   bool changed = false;
   for (int index = 0; index < static_cast<int>(coordinates.size()); ++index) {
     const Coordinate& k = coordinates[index];
@@ -107,10 +118,10 @@ bool HardBounds::UpdateBindingSetFromStep(const Vector& x, const Vector& dx,
   return changed;
 }
 
-std::vector<bool> HardBounds::FixedTangents(int num_tangent) const {
-  std::vector<bool> fixed(num_tangent, false);
-  for (int index : binding_) fixed[box_.coordinates()[index].tangent] = true;
-  return fixed;
+void HardBounds::FixedTangents(int num_tangent,
+                               std::vector<bool>* fixed) const {
+  fixed->assign(num_tangent, false);
+  for (int index : binding_) (*fixed)[box_.coordinates()[index].tangent] = true;
 }
 
 void HardBounds::ZeroBindingCoordinates(Vector* v) const {

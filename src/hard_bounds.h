@@ -82,8 +82,8 @@ class HardBounds {
   // Indices into box().coordinates() of the fixed coordinates.
   const std::vector<int>& binding() const { return binding_; }
   void set_binding(const std::vector<int>& binding) { binding_ = binding; }
-  // A tangent-size mask of the fixed coordinates.
-  std::vector<bool> FixedTangents(int num_tangent) const;
+  // A tangent-size mask of the fixed coordinates, into `fixed`.
+  void FixedTangents(int num_tangent, std::vector<bool>* fixed) const;
   // Zeroes the binding coordinates of a tangent vector.
   void ZeroBindingCoordinates(Vector* v) const;
 
@@ -94,6 +94,13 @@ class HardBounds {
   std::vector<int> binding_;
   // How often a re-solve of this step changed each coordinate's status.
   std::vector<int> binding_changes_;
+  // UpdateBindingSetFromStep's workspace: the old set as a mask, the new
+  // set.
+  std::vector<bool> is_binding_;
+  std::vector<int> next_binding_;
+  // FillMultipliers' Lagrangian gradient (the bounds are used by one
+  // thread).
+  mutable Vector lagrangian_gradient_;
 };
 
 }  // namespace proxnlp::internal

@@ -5,19 +5,22 @@ namespace proxnlp::internal {
 using Vector = Eigen::VectorXd;
 
 RefinementResult RefineSolution(
-    const std::function<void(const Vector&, Vector*)>& multiply,
-    const std::function<bool(Vector*)>& solve, const Vector& rhs,
-    double relative_tolerance, int max_num_steps, Vector* solution) {
+    FunctionRef<void(const Vector&, Vector*)> multiply,
+    FunctionRef<bool(Vector*)> solve, const Vector& rhs,
+    double relative_tolerance, int max_num_steps, Vector* solution,
+    RefinementWorkspace* workspace) {
+  RefinementWorkspace local;
+  RefinementWorkspace& w = workspace != nullptr ? *workspace : local;
   RefinementResult result;
   const double tolerance =
       relative_tolerance * (1.0 + rhs.lpNorm<Eigen::Infinity>());
-  Vector residual;
+  Vector& residual = w.residual;
   multiply(*solution, &residual);
   residual += rhs;
   result.residual_norm = residual.lpNorm<Eigen::Infinity>();
 
-  Vector candidate;
-  Vector candidate_residual;
+  Vector& candidate = w.candidate;
+  Vector& candidate_residual = w.candidate_residual;
   while (result.residual_norm > tolerance && result.num_steps < max_num_steps) {
     if (!solve(&residual)) break;  // residual now holds the correction.
     candidate = *solution - residual;

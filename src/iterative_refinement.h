@@ -5,9 +5,8 @@
 #ifndef PROXNLP_SRC_ITERATIVE_REFINEMENT_H_
 #define PROXNLP_SRC_ITERATIVE_REFINEMENT_H_
 
-#include <functional>
-
 #include "Eigen/Core"
+#include "function_ref.h"
 
 namespace proxnlp::internal {
 
@@ -26,12 +25,19 @@ struct RefinementResult {
 // stall, and with a badly conditioned factor (an unpivoted LDLᵀ, or a
 // condensed matrix standing in for K) a correction can make the residual
 // grow. rhs must not be empty.
+// The vectors of one refinement, kept by a caller that refines every
+// solve so that none allocates once the sizes have been seen.
+struct RefinementWorkspace {
+  Eigen::VectorXd residual;
+  Eigen::VectorXd candidate;
+  Eigen::VectorXd candidate_residual;
+};
+
 RefinementResult RefineSolution(
-    const std::function<void(const Eigen::VectorXd&, Eigen::VectorXd*)>&
-        multiply,
-    const std::function<bool(Eigen::VectorXd*)>& solve,
-    const Eigen::VectorXd& rhs, double relative_tolerance, int max_num_steps,
-    Eigen::VectorXd* solution);
+    FunctionRef<void(const Eigen::VectorXd&, Eigen::VectorXd*)> multiply,
+    FunctionRef<bool(Eigen::VectorXd*)> solve, const Eigen::VectorXd& rhs,
+    double relative_tolerance, int max_num_steps, Eigen::VectorXd* solution,
+    RefinementWorkspace* workspace = nullptr);
 
 }  // namespace proxnlp::internal
 

@@ -31,11 +31,22 @@ struct KktCertificate {
 
 // The residuals of the evaluator's point for the estimate λ (scaled
 // problem's), c being the scaled constraints there.
+// The vectors ComputeKktResiduals and ChooseKktCertificate work in, kept by
+// a caller that computes them every iteration so that none allocates.
+struct KktWorkspace {
+  Eigen::VectorXd lagrangian_gradient;
+  Eigen::VectorXd user_c;
+  Eigen::VectorXd user_lambda;
+  Eigen::VectorXd projected;
+  Eigen::VectorXd iterate_estimate;
+};
+
 KktResiduals ComputeKktResiduals(const Evaluator& evaluator,
                                  const ConstraintProjector& projector,
                                  const NlpScaling& scaling,
                                  const Eigen::VectorXd& c,
-                                 const Eigen::VectorXd& lambda);
+                                 const Eigen::VectorXd& lambda,
+                                 KktWorkspace* workspace = nullptr);
 
 // The better of λ⁺ (`plus`) and λ (`lambda`) at the evaluator's point x,
 // measured by max(dual/dual_tolerance, complementarity/primal_tolerance);
@@ -46,6 +57,17 @@ KktCertificate ChooseKktCertificate(
     const Eigen::VectorXd& x, const Eigen::VectorXd& c,
     const Eigen::VectorXd& plus, const Eigen::VectorXd& lambda,
     double primal_tolerance, double dual_tolerance);
+
+// The same into `certificate`, with the caller's workspace.
+void ChooseKktCertificate(const Evaluator& evaluator,
+                          const ConstraintProjector& projector,
+                          const NlpScaling& scaling, const HardBounds& bounds,
+                          const Eigen::VectorXd& x, const Eigen::VectorXd& c,
+                          const Eigen::VectorXd& plus,
+                          const Eigen::VectorXd& lambda,
+                          double primal_tolerance, double dual_tolerance,
+                          KktWorkspace* workspace,
+                          KktCertificate* certificate);
 
 }  // namespace proxnlp::internal
 

@@ -116,14 +116,57 @@ void MultiplyKkt(const SparseMatrix& hessian, const SparseMatrix& jacobian,
                  Vector* out) {
   const int n = static_cast<int>(hessian.cols());
   const int m = static_cast<int>(jacobian.rows());
-  const auto v_x = v.head(n);
-  const auto v_lambda = v.tail(m);
-  out->resize(n + m);
-  out->head(n).noalias() = hessian.selfadjointView<Eigen::Lower>() * v_x;
-  out->head(n) += delta * v_x;
+  // By hand, one pass over each pattern: Eigen's sparse products would
+  // evaluate the masked operands into temporaries. The sums run in the
+  // order of Eigen's kernels, so that the rounding is theirs.
+  out->setZero(n + m);
+  double* out_x = out->data();
+  double* out_lambda = out->data() + n;
+  const double* v_x = v.data();
+  const double* v_lambda = v.data() + n;
+  // H v from H's lower triangle: entry (i, j), i > j, stands for (j, i).
+  for (int j = 0; j < n; ++j) {
+    SparseMatrix::InnerIterator it(hessian, j);
+    while (it && it.row() < j) ++it;
+    if (it && it.row() == j) {
+      out_x[j] += it.value() * v_x[j];
+      ++it;
+    }
+    double column_sum = 0.0;
+    for (; it; ++it) {
+      const int i = static_cast<int>(it.row());
+      column_sum += it.value() * v_x[i];
+      out_x[i] += it.value() * v_x[j];
+    }
+    out_x[j] += column_sum;
+  }
+  for (int j = 0; j < n; ++j) out_x[j] += delta * v_x[j];
   if (m == 0) return;
-  out->head(n).noalias() += jacobian.transpose() * mask.cwiseProduct(v_lambda);
-  out->tail(m) = mask.cwiseProduct(jacobian * v_x) - mu * v_lambda;
+  // J_Aᵀ v_λ, then J v_x masked, less μ v_λ.
+  for (int j = 0; j < n; ++j) {
+    double row_sum = 0.0;
+    for (SparseMatrix::InnerIterator it(jacobian, j); it; ++it) {
+      const int i = static_cast<int>(it.row());
+      row_sum += it.value() * (mask[i] * v_lambda[i]);
+    }
+    out_x[j] += row_sum;
+  }
+  for (int j = 0; j < n; ++j) {
+    for (SparseMatrix::InnerIterator it(jacobian, j); it; ++it) {
+      out_lambda[it.row()] += it.value() * v_x[j];
+    }
+  }
+  for (int i = 0; i < m; ++i) {
+    out_lambda[i] = mask[i] * out_lambda[i] - mu * v_lambda[i];
+  }
+}
+
+void KktSolver::ReserveLastFactorizationSolves(int n, int m,
+                                               int max_iterations) {
+  GmresSolveWorkspace& w = gmres_solve_;
+  w.mask.resize(m);
+  for (Vector* v : {&w.rhs, &w.solution, &w.residual}) v->resize(n + m);
+  ReserveGmres(n + m, max_iterations, &w.gmres);
 }
 
 bool KktSolver::SolveWithLastFactorization(
@@ -138,24 +181,30 @@ bool KktSolver::SolveWithLastFactorization(
       r_lambda.size() != m || !(mu > 0.0 || m == 0)) {
     return false;
   }
-  Vector mask(m);
+  GmresSolveWorkspace& w = gmres_solve_;
+  Vector& mask = w.mask;
+  mask.resize(m);
   for (int i = 0; i < m; ++i) mask[i] = active[i] ? 1.0 : 0.0;
   const double delta = last_factorization_regularization();
-  Vector rhs(n + m);
-  rhs << r_x, r_lambda;
+  Vector& rhs = w.rhs;
+  rhs.resize(n + m);
+  rhs.head(n) = -r_x;
+  rhs.tail(m) = -r_lambda;
   auto multiply = [&](const Vector& v, Vector* out) {
     MultiplyKkt(hessian, jacobian, mask, mu, delta, v, out);
   };
   auto precondition = [&](Vector* v) {
     return ApplyLastFactorization(jacobian, v);
   };
-  Vector solution;
-  const GmresResult gmres = SolveWithPreconditionedGmres(
-      multiply, precondition, -rhs, max_iterations, 1e-13, &solution);
+  // rhs holds −(r_x, r_λ), the right-hand side of K z = −r.
+  Vector& solution = w.solution;
+  const GmresResult gmres =
+      SolveWithPreconditionedGmres(multiply, precondition, rhs, max_iterations,
+                                   1e-13, &solution, &w.gmres);
   if (gmres.num_iterations == 0 || !solution.allFinite()) return false;
-  Vector residual;
+  Vector& residual = w.residual;
   multiply(solution, &residual);
-  residual += rhs;
+  residual -= rhs;
   const double residual_norm = residual.lpNorm<Eigen::Infinity>();
   const double scale = 1.0 + rhs.lpNorm<Eigen::Infinity>();
   // The acceptance test of the condensed solver.

@@ -21,6 +21,7 @@
 
 #include "Eigen/Core"
 #include "Eigen/SparseCore"
+#include "preconditioned_gmres.h"
 #include "proxnlp/types.h"
 
 namespace proxnlp::internal {
@@ -148,6 +149,11 @@ class KktSolver {
                                   int max_iterations, Vector* dx,
                                   Vector* dlambda);
 
+  // Sizes SolveWithLastFactorization's workspace for n + m unknowns and up
+  // to `max_iterations` GMRES iterations, so that those solves allocate
+  // nothing.
+  void ReserveLastFactorizationSolves(int n, int m, int max_iterations);
+
   // z ← K₀(δ₀)⁻¹ z with the factorisation of the last successful Solve;
   // false when there is none or the solve fails.
   virtual bool ApplyLastFactorization(const SparseMatrix& jacobian,
@@ -167,6 +173,18 @@ class KktSolver {
   // The δ of the last successful Solve: the next one starts its search
   // from it.
   double previous_regularization_ = 0.0;
+
+ private:
+  // SolveWithLastFactorization's vectors, kept so that an active-set round
+  // allocates nothing once the sizes have been seen.
+  struct GmresSolveWorkspace {
+    Vector mask;
+    Vector rhs;
+    Vector solution;
+    Vector residual;
+    GmresWorkspace gmres;
+  };
+  GmresSolveWorkspace gmres_solve_;
 };
 
 // For the KktSolver implementations: the checks of Solve's arguments that do

@@ -46,7 +46,13 @@ KktSolverBase::KktSolverBase(const KktSolverOptions& options,
       m_(static_cast<int>(jacobian.rows())),
       hessian_pattern_(hessian),
       jacobian_pattern_(jacobian),
-      mask_(m_) {}
+      mask_(m_) {
+  // The solve's vectors at their sizes now, so that no solve allocates.
+  for (Vector* v : {&rhs_, &solution_, &refinement_.residual,
+                    &refinement_.candidate, &refinement_.candidate_residual}) {
+    v->resize(n_ + m_);
+  }
+}
 
 bool KktSolverBase::Solve(const SparseMatrix& hessian,
                           const SparseMatrix& jacobian,
@@ -82,15 +88,18 @@ KktSolverBase::SolveOutcome KktSolverBase::TrySolve(
   mu_ = mu;
   AssembleValues(hessian, jacobian, active, mu);
 
-  Vector rhs(size);
-  rhs << r_x, r_lambda;
+  Vector& rhs = rhs_;
+  rhs.resize(size);
+  rhs.head(n_) = r_x;
+  rhs.tail(m_) = r_lambda;
 
   double delta = 0.0;
   const SolveOutcome regularization = FindRegularization(stats, &delta, error);
   if (regularization != SolveOutcome::kSolved) return regularization;
   stats->regularization = delta;
 
-  Vector solution = -rhs;
+  Vector& solution = solution_;
+  solution = -rhs;
   if (!SolveInPlace(jacobian, &solution) || !solution.allFinite()) {
     *error = "KktSolver: the factorisation with regularization " +
              std::to_string(delta) + " produced a non-finite solution.";
@@ -102,7 +111,7 @@ KktSolverBase::SolveOutcome KktSolverBase::TrySolve(
       },
       [&](Vector* b) { return SolveInPlace(jacobian, b); }, rhs,
       options_.refinement_relative_tolerance, options_.max_num_refinement_steps,
-      &solution);
+      &solution, &refinement_);
   stats->num_refinement_steps = refinement.num_steps;
   stats->residual_norm = refinement.residual_norm;
   if (!AcceptsRefinedStep(refinement.residual_norm, rhs)) {
@@ -150,7 +159,7 @@ bool KktSolverBase::ValidateSolveInput(const SparseMatrix& hessian,
 
 KktSolverBase::SolveOutcome KktSolverBase::FindRegularization(
     KktSolveStats* stats, double* delta, std::string* error) {
-  std::string rejection;
+  std::string& rejection = rejection_;
   for (RegularizationTrials trials(options_, previous_regularization_);
        !trials.exhausted(); trials.Next()) {
     const double trial = trials.value();

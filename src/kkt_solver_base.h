@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "iterative_refinement.h"
 #include "kkt_solver.h"
 
 namespace proxnlp::internal {
@@ -143,6 +144,13 @@ class KktSolverBase : public KktSolver {
   // A Solve succeeded, so the factor holds K(δ) of that solve; its δ is
   // previous_regularization_, which also seeds the next inertia correction.
   bool has_factorization_ = false;
+  // TrySolve's right-hand side, solution and refinement vectors, kept so
+  // that a solve allocates nothing once the sizes have been seen.
+  Vector rhs_;
+  Vector solution_;
+  RefinementWorkspace refinement_;
+  // What the last rejected δ showed (a member: its capacity is kept).
+  std::string rejection_;
 };
 
 }  // namespace proxnlp::internal

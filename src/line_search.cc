@@ -11,8 +11,8 @@ namespace proxnlp::internal {
 LineSearchResult ArmijoBacktracking(const LineSearchOptions& options,
                                     double phi0, double dphi0,
                                     double reference_value,
-                                    const std::function<double(double)>& phi,
-                                    const std::function<bool()>& bend) {
+                                    FunctionRef<double(double)> phi,
+                                    FunctionRef<bool()> bend) {
   LineSearchResult result;
   const double reference = std::max(phi0, reference_value);
   const double rounding_slack =
@@ -34,7 +34,7 @@ LineSearchResult ArmijoBacktracking(const LineSearchOptions& options,
     }
     if (alpha <= options.min_step_size) return result;
     if (finite && alpha == 1.0 && bends < options.max_bends &&
-        value < value_before_bend && bend && bend()) {
+        value < value_before_bend && bend()) {
       // The same full step on the new path; the rejected value belongs to
       // the old one and carries no model information.
       ++bends;
@@ -65,6 +65,14 @@ LineSearchResult ArmijoBacktracking(const LineSearchOptions& options,
     alpha = SafeguardedStep(interpolated, alpha, options.min_contraction,
                             options.max_contraction);
   }
+}
+
+LineSearchResult ArmijoBacktracking(const LineSearchOptions& options,
+                                    double phi0, double dphi0,
+                                    double reference_value,
+                                    FunctionRef<double(double)> phi) {
+  return ArmijoBacktracking(options, phi0, dphi0, reference_value, phi,
+                            [] { return false; });
 }
 
 }  // namespace proxnlp::internal

@@ -3,7 +3,7 @@
 #ifndef PROXNLP_SRC_LINE_SEARCH_H_
 #define PROXNLP_SRC_LINE_SEARCH_H_
 
-#include <functional>
+#include "function_ref.h"
 
 namespace proxnlp::internal {
 
@@ -45,8 +45,14 @@ struct LineSearchResult {
 // each bend lowered φ(1): one that did not is the path's last.
 LineSearchResult ArmijoBacktracking(
     const LineSearchOptions& options, double phi0, double dphi0,
-    double reference_value, const std::function<double(double)>& phi,
-    const std::function<bool()>& bend = nullptr);
+    double reference_value, FunctionRef<double(double)> phi,
+    FunctionRef<bool()> bend);
+
+// The search on a straight path that never bends.
+LineSearchResult ArmijoBacktracking(const LineSearchOptions& options,
+                                    double phi0, double dphi0,
+                                    double reference_value,
+                                    FunctionRef<double(double)> phi);
 
 }  // namespace proxnlp::internal
 

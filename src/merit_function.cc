@@ -19,8 +19,9 @@ double MeritFunction::Value(const Subproblem& subproblem, double cost,
                             const Vector& c, const Vector& lambda,
                             const Vector& x) const {
   const double mu = subproblem.mu;
-  Vector normal;
-  const Vector shifted = c + mu * subproblem.lambda_e;
+  Vector& normal = scratch_.normal;
+  Vector& shifted = scratch_.shifted;
+  shifted = c + mu * subproblem.lambda_e;
   projector_->ProxResidual(shifted, mu, &normal);
   double merit = cost + (0.5 / mu) * normal.squaredNorm() +
                  (0.5 / mu) * (normal - mu * lambda).squaredNorm();
@@ -33,9 +34,10 @@ double MeritFunction::Value(const Subproblem& subproblem, double cost,
   return merit;
 }
 
-MeritFunction::Vector MeritFunction::ProximalGradient(
+const MeritFunction::Vector& MeritFunction::ProximalGradient(
     const Subproblem& subproblem, const Vector& x) const {
-  Vector delta = Vector::Zero(evaluator_.gradient().size());
+  Vector& delta = scratch_.proximal_gradient;
+  delta.setZero(evaluator_.gradient().size());
   if (rho_ > 0.0) {
     evaluator_.Minus(x.data(), subproblem.x_e.data(), delta.data());
     delta *= rho_;
@@ -43,9 +45,10 @@ MeritFunction::Vector MeritFunction::ProximalGradient(
   return delta;
 }
 
-MeritFunction::Vector MeritFunction::LagrangianGradient(
+const MeritFunction::Vector& MeritFunction::LagrangianGradient(
     const Subproblem& subproblem, const Vector& lambda, const Vector& x) const {
-  Vector g = evaluator_.gradient();
+  Vector& g = scratch_.lagrangian_gradient;
+  g = evaluator_.gradient();
   if (lambda.size() > 0) {
     g.noalias() += evaluator_.jacobian().transpose() * lambda;
   }
@@ -53,15 +56,15 @@ MeritFunction::Vector MeritFunction::LagrangianGradient(
   return g;
 }
 
-MeritFunction::Vector MeritFunction::Gradient(const Subproblem& subproblem,
-                                              const ShiftedConstraints& shifted,
-                                              const Vector& lambda,
-                                              const Vector& x) const {
+const MeritFunction::Vector& MeritFunction::Gradient(
+    const Subproblem& subproblem, const ShiftedConstraints& shifted,
+    const Vector& lambda, const Vector& x) const {
   // On the rows where Π_N is diagonal the weights are 2λ⁺ − λ (active) and
   // λ⁺ (inactive).
   const Vector& plus = shifted.lambda_plus;
   const int m = static_cast<int>(plus.size());
-  Vector weights = 2.0 * plus - lambda;
+  Vector& weights = scratch_.weights;
+  weights = 2.0 * plus - lambda;
   for (int i = 0; i < m; ++i) {
     if (!shifted.active[i]) weights[i] = plus[i];
   }
@@ -72,7 +75,8 @@ MeritFunction::Vector MeritFunction::Gradient(const Subproblem& subproblem,
     weights.segment(block.row_offset, block.size) =
         block_plus + block.jacobian * (block_plus - block_lambda);
   }
-  Vector gradient = evaluator_.gradient();
+  Vector& gradient = scratch_.gradient;
+  gradient = evaluator_.gradient();
   if (m > 0) gradient.noalias() += evaluator_.jacobian().transpose() * weights;
   if (rho_ > 0.0) gradient += ProximalGradient(subproblem, x);
   return gradient;
@@ -91,7 +95,8 @@ double MeritFunction::ProjectedDirectionalDerivative(
     const Subproblem& subproblem, const ShiftedConstraints& shifted,
     const Vector& lambda, const Vector& x, const Vector& dx,
     const Vector& dlambda) const {
-  Vector moved = dx;
+  Vector& moved = scratch_.moved;
+  moved = dx;
   bounds_.HoldAtBounds(x, &moved);
   return DirectionalDerivative(subproblem, shifted, lambda, x, moved, dlambda);
 }

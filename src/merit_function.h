@@ -53,7 +53,18 @@ class MeritFunction {
       : projector_(projector),
         evaluator_(evaluator),
         bounds_(bounds),
-        rho_(rho) {}
+        rho_(rho) {
+    const auto n = evaluator.gradient().size();
+    const auto m = evaluator.constraints().size();
+    for (Vector* v : {&scratch_.proximal_gradient,
+                      &scratch_.lagrangian_gradient, &scratch_.gradient,
+                      &scratch_.moved}) {
+      v->resize(n);
+    }
+    for (Vector* v : {&scratch_.weights, &scratch_.shifted, &scratch_.normal}) {
+      v->resize(m);
+    }
+  }
 
   // s, Π_N(s), λ⁺ and the active set from c; also the Π_N Jacobians of
   // the projector's dense blocks.
@@ -64,18 +75,25 @@ class MeritFunction {
   double Value(const Subproblem& subproblem, double cost, const Vector& c,
                const Vector& lambda, const Vector& x) const;
 
+  // The three gradients below return a reference to a buffer of the
+  // merit function, which the next call of the same method overwrites:
+  // copy the result to keep it. (Buffers, not new vectors, so that a Newton
+  // iteration allocates nothing.)
+
   // ρ (x ⊖ x_e): the gradient of the proximal term (zero without).
-  Vector ProximalGradient(const Subproblem& subproblem, const Vector& x) const;
+  const Vector& ProximalGradient(const Subproblem& subproblem,
+                                 const Vector& x) const;
 
   // ∇F + Jᵀλ (+ the proximal term) at the evaluator's point x.
-  Vector LagrangianGradient(const Subproblem& subproblem, const Vector& lambda,
-                            const Vector& x) const;
+  const Vector& LagrangianGradient(const Subproblem& subproblem,
+                                   const Vector& lambda,
+                                   const Vector& x) const;
 
   // ∇_x M at the evaluator's point x, whose shifted constraints are
   // `shifted`: ∇F + Jᵀ(λ⁺ + P(λ⁺ − λ)) (+ prox), P = ∂Π_N/∂s.
-  Vector Gradient(const Subproblem& subproblem,
-                  const ShiftedConstraints& shifted, const Vector& lambda,
-                  const Vector& x) const;
+  const Vector& Gradient(const Subproblem& subproblem,
+                         const ShiftedConstraints& shifted,
+                         const Vector& lambda, const Vector& x) const;
 
   // ∇M · (dx, dλ), with ∇_λ M = −μ(λ⁺ − λ).
   double DirectionalDerivative(const Subproblem& subproblem,
@@ -102,6 +120,18 @@ class MeritFunction {
   const Evaluator& evaluator_;
   const HardBounds& bounds_;
   const double rho_;
+  // The buffers of the methods above (the merit function is used by one
+  // thread; its methods are logically const).
+  struct Scratch {
+    Vector proximal_gradient;
+    Vector lagrangian_gradient;
+    Vector gradient;
+    Vector weights;
+    Vector shifted;
+    Vector normal;
+    Vector moved;
+  };
+  mutable Scratch scratch_;
 };
 
 }  // namespace proxnlp::internal

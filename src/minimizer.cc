@@ -65,7 +65,9 @@ class PdalMinimizer {
                 evaluator->hessian_diagonal(), m_),
         search_(options.step_search, evaluator, merit_),
         termination_(options.termination, start_time),
-        infeasibility_(options.infeasibility) {}
+        infeasibility_(options.infeasibility) {
+    SizeWorkspaces(kkt);
+  }
 
   void Run(const Vector& x0, const Vector& lambda0, bool start_evaluated,
            Solver::Summary* summary, MinimizerResult* result);
@@ -82,18 +84,23 @@ class PdalMinimizer {
   }
   // JᵀΠ_N(c), the gradient of ½‖Π_N(c)‖², without the components hard
   // bounds block.
-  Vector ViolationGradient(const Vector& normal) const {
-    Vector gradient = evaluator_->jacobian().transpose() * normal;
-    bounds_.BlockGradient(iterate_.x, &gradient);
-    return gradient;
+  // (Into a buffer the next call overwrites, as the next two.)
+  const Vector& ViolationGradient(const Vector& normal) {
+    violation_gradient_.noalias() = evaluator_->jacobian().transpose() * normal;
+    bounds_.BlockGradient(iterate_.x, &violation_gradient_);
+    return violation_gradient_;
   }
   // The iterate with the bound multipliers that match λ.
-  Vector WithBoundMultipliers(const Vector& lambda) const {
-    Vector filled = lambda;
+  const Vector& WithBoundMultipliers(const Vector& lambda) {
+    filled_multipliers_ = lambda;
     bounds_.FillMultipliers(iterate_.x, evaluator_->gradient(),
-                            evaluator_->jacobian(), &filled);
-    return filled;
+                            evaluator_->jacobian(), &filled_multipliers_);
+    return filled_multipliers_;
   }
+
+  // Gives the iteration's vectors (and the KKT solver's GMRES) their sizes
+  // before the first iteration, so that no iteration allocates them.
+  void SizeWorkspaces(KktSolver* kkt);
 
   // The BCL updates at the current iterate while its subproblem is solved
   // to ω. False (after ending the solve) when the problem is found
@@ -126,7 +133,74 @@ class PdalMinimizer {
   int num_hopeless_retreats_ = 0;
   // The weight of the robust losses' curvature in H (EXACT).
   LossCurvatureDamping loss_curvature_;
+  // The iteration's vectors, members so that an iteration allocates
+  // nothing once the sizes are known (the kernels it calls keep their own
+  // workspaces likewise): the constraints at the iterate (a copy, since
+  // line-search trials overwrite the evaluator's), their user-unit copy and
+  // normal-cone projections, the certificate, the step, the previous
+  // iterate, and the buffers of the helpers above.
+  Vector c_;
+  Vector user_c_;
+  Vector normal_;
+  Vector user_normal_;
+  KktCertificate certificate_;
+  KktWorkspace kkt_workspace_;
+  ActiveSetWorkspace active_set_workspace_;
+  Vector dx_;
+  Vector dlambda_;
+  Vector x_old_;
+  Vector lambda_old_;
+  Vector estimate_;
+  Vector violation_gradient_;
+  Vector filled_multipliers_;
+  // Quasi-Newton only: the previous derivatives and the secant pair.
+  Vector gradient_old_;
+  SparseMatrix jacobian_old_;
+  Vector secant_s_;
+  Vector secant_y_;
 };
+
+void PdalMinimizer::SizeWorkspaces(KktSolver* kkt) {
+  const int n = program_.num_tangent;
+  const int m = m_;
+  for (Vector* v : {&dx_, &violation_gradient_}) v->resize(n);
+  for (Vector* v : {&c_, &user_c_, &normal_, &user_normal_, &dlambda_,
+                    &lambda_old_, &estimate_, &filled_multipliers_,
+                    &certificate_.multipliers}) {
+    v->resize(m);
+  }
+  x_old_.resize(program_.num_ambient);
+  KktWorkspace& kkt_workspace = kkt_workspace_;
+  kkt_workspace.lagrangian_gradient.resize(n);
+  for (Vector* v : {&kkt_workspace.user_c, &kkt_workspace.user_lambda,
+                    &kkt_workspace.projected,
+                    &kkt_workspace.iterate_estimate}) {
+    v->resize(m);
+  }
+  ActiveSetWorkspace& active = active_set_workspace_;
+  for (Vector* v : {&active.first_dx, &active.r_x, &active.round_dx,
+                    &active.h_dx}) {
+    v->resize(n);
+  }
+  for (Vector* v : {&active.first_dlambda, &active.shift, &active.predicted,
+                    &active.normal, &active.plus, &active.r_lambda,
+                    &active.residual_multipliers, &active.round_dlambda,
+                    &active.j_dx}) {
+    v->resize(m);
+  }
+  active.model_active.reserve(m);
+  active.next_active.reserve(m);
+  // The GMRES of the active-set rounds (at most 2 × the changes allowed)
+  // and of the second-order correction; beyond kMaxPresizedGmresSize
+  // unknowns its basis is left to grow on first use, since it would hold
+  // dozens of vectors of that size.
+  constexpr int kMaxPresizedGmresSize = 20000;
+  const int max_gmres_iterations =
+      std::max(2 * options_.newton_step.max_num_active_set_changes, 10);
+  if (m > 0 && n + m <= kMaxPresizedGmresSize) {
+    kkt->ReserveLastFactorizationSolves(n, m, max_gmres_iterations);
+  }
+}
 
 bool PdalMinimizer::UpdateSubproblem(const Vector& c, double violation,
                                      double last_step_norm) {
@@ -166,7 +240,8 @@ bool PdalMinimizer::UpdateSubproblem(const Vector& c, double violation,
       }
       iterate_.shifted.lambda_plus = iterate_.lambda;
     }
-    const Vector estimate = iterate_.shifted.lambda_plus;
+    Vector& estimate = estimate_;
+    estimate = iterate_.shifted.lambda_plus;
     switch (outer_->Update(projector_, c, estimate, iterate_.x)) {
       case BclOuterLoop::Outcome::kAccepted:
       case BclOuterLoop::Outcome::kMultipliersUpdated:
@@ -179,11 +254,11 @@ bool PdalMinimizer::UpdateSubproblem(const Vector& c, double violation,
         // ½‖c − Π_C(c)‖², no feasible point is reachable from here.
         // Only clearly above the tolerance: a violation near it is a
         // nearly solved problem, whose iterate the solve should return.
-        Vector normal;
+        Vector& normal = normal_;
         projector_.ProjectOnNormalCone(c, &normal);
-        Vector user_normal;
-        projector_.ProjectOnNormalCone(scaling_.ToUserConstraints(c),
-                                       &user_normal);
+        Vector& user_normal = user_normal_;
+        scaling_.ToUserConstraints(c, &user_c_);
+        projector_.ProjectOnNormalCone(user_c_, &user_normal);
         const double user_violation = InfNorm(user_normal);
         if (infeasibility_.ClearlyInfeasible(user_violation) &&
             InfNorm(ViolationGradient(normal)) <=
@@ -235,17 +310,20 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
     const Subproblem& subproblem = outer_->subproblem();
     merit_.Shift(subproblem, evaluator_->constraints(), &iterate_.shifted);
     // A copy: line-search trials overwrite the evaluator's values.
-    const Vector c = evaluator_->constraints();
+    c_ = evaluator_->constraints();
+    const Vector& c = c_;
     const double violation = projector_.Violation(c);
-    const double user_violation =
-        scaling_.constraint_scales().size() == 0
-            ? violation
-            : projector_.Violation(scaling_.ToUserConstraints(c));
-    const KktCertificate certificate = ChooseKktCertificate(
-        *evaluator_, projector_, scaling_, bounds_, iterate_.x, c,
-        iterate_.shifted.lambda_plus, iterate_.lambda,
-        options_.termination.primal_tolerance,
-        options_.termination.dual_tolerance);
+    double user_violation = violation;
+    if (scaling_.constraint_scales().size() > 0) {
+      scaling_.ToUserConstraints(c, &user_c_);
+      user_violation = projector_.Violation(user_c_);
+    }
+    const KktCertificate& certificate = certificate_;
+    ChooseKktCertificate(*evaluator_, projector_, scaling_, bounds_,
+                         iterate_.x, c, iterate_.shifted.lambda_plus,
+                         iterate_.lambda, options_.termination.primal_tolerance,
+                         options_.termination.dual_tolerance, &kkt_workspace_,
+                         &certificate_);
     IterateReport report;
     report.iteration = iteration;
     report.outer_iteration = outer_->num_outer_iterations();
@@ -259,7 +337,7 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
     report.step = step;
     termination_.Record(report);
     result->x = iterate_.x;
-    result->multipliers = scaling_.ToUserMultipliers(certificate.multipliers);
+    scaling_.ToUserMultipliers(certificate.multipliers, &result->multipliers);
     if (termination_.last_is_best()) {
       best_x_ = result->x;
       best_multipliers_ = result->multipliers;
@@ -272,14 +350,14 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
       break;
     }
     if (m_ > 0) {
-      Vector normal;
+      Vector& normal = normal_;
       projector_.ProjectOnNormalCone(c, &normal);
       if (infeasibility_.Update(subproblem.mu, user_violation,
                                 evaluator_->jacobian(), normal,
                                 ViolationGradient(normal))) {
-        Vector user_normal;
-        projector_.ProjectOnNormalCone(scaling_.ToUserConstraints(c),
-                                       &user_normal);
+        Vector& user_normal = user_normal_;
+        scaling_.ToUserConstraints(c, &user_c_);
+        projector_.ProjectOnNormalCone(user_c_, &user_normal);
         termination_.End(TerminationType::INFEASIBLE,
                          infeasibility_.message() + " " +
                              LargestViolationsText(program_, user_normal) +
@@ -291,7 +369,8 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
     // The outer loop, then the Newton step of the subproblem.
     if (!UpdateSubproblem(c, violation, step.step_norm)) break;
     const Subproblem& current = outer_->subproblem();
-    Vector dx, dlambda;
+    Vector& dx = dx_;
+    Vector& dlambda = dlambda_;
     const SparseMatrix& model_hessian =
         quasi_newton_ ? quasi_newton_->hessian() : evaluator_->hessian();
     if (!newton_.Compute(current, iterate_, model_hessian, &dx, &dlambda, &step,
@@ -300,7 +379,7 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
       break;
     }
     RefineActiveSet(options_.newton_step, newton_, merit_, current, iterate_,
-                    &dx, &dlambda);
+                    &dx, &dlambda, &active_set_workspace_);
     newton_.EnsureProjectedDescent(current, iterate_, &dx, &dlambda);
 
     // The search along it, and the move.
@@ -311,14 +390,14 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
       break;
     }
     newton_.UpdateRegularizationFloor(step);
-    Vector gradient_old;
-    SparseMatrix jacobian_old;
     if (quasi_newton_) {
-      gradient_old = evaluator_->gradient();
-      jacobian_old = evaluator_->jacobian();
+      gradient_old_ = evaluator_->gradient();
+      jacobian_old_ = evaluator_->jacobian();
     }
-    const Vector x_old = iterate_.x;
-    const Vector lambda_old = iterate_.lambda;
+    const Vector& x_old = x_old_;
+    const Vector& lambda_old = lambda_old_;
+    x_old_ = iterate_.x;
+    lambda_old_ = iterate_.lambda;
     iterate_.x = search_.trial_x();
     iterate_.lambda = search_.trial_lambda();
     if (evaluator_->has_loss_curvature()) {
@@ -355,11 +434,13 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
       }
     }
     if (quasi_newton_) {
-      Vector s(program_.num_tangent);
+      Vector& s = secant_s_;
+      s.resize(program_.num_tangent);
       evaluator_->Minus(iterate_.x.data(), x_old.data(), s.data());
-      Vector y = evaluator_->gradient() - gradient_old;
+      Vector& y = secant_y_;
+      y = evaluator_->gradient() - gradient_old_;
       if (m_ > 0) {
-        y.noalias() += (evaluator_->jacobian() - jacobian_old).transpose() *
+        y.noalias() += (evaluator_->jacobian() - jacobian_old_).transpose() *
                        iterate_.lambda;
       }
       quasi_newton_->Update(s, y);

@@ -31,7 +31,20 @@ NewtonStep::NewtonStep(const NewtonStepOptions& options, KktSolver* kkt,
       bounds_(bounds),
       merit_(merit),
       system_(diagonal),
-      num_constraints_(num_constraints) {}
+      num_constraints_(num_constraints) {
+  // The workspace at its sizes now, so that no iteration allocates it.
+  const int n = static_cast<int>(diagonal.size());
+  const int m = num_constraints;
+  for (Vector* v : {&r_x_, &first_dx_, &predicted_, &fixed_r_x_}) {
+    v->resize(n);
+  }
+  for (Vector* v : {&r_lambda_, &zero_shift_, &residual_multipliers_,
+                    &first_dlambda_, &active_dlambda_}) {
+    v->resize(m);
+  }
+  fixed_tangents_.reserve(n);
+  first_binding_.reserve(n);
+}
 
 bool NewtonStep::Compute(const Subproblem& subproblem, const Iterate& iterate,
                          const SparseMatrix& model_hessian, Vector* dx,
@@ -41,10 +54,12 @@ bool NewtonStep::Compute(const Subproblem& subproblem, const Iterate& iterate,
   if (options_.rho > 0.0) system_.AddToDiagonal(options_.rho);
   // The same right-hand sides serve every solve of this step; r_x is also
   // the Lagrangian gradient the re-solves below predict from.
-  Vector r_x, r_lambda;
+  Vector& r_x = r_x_;
+  Vector& r_lambda = r_lambda_;
+  zero_shift_.setZero(num_constraints_);
   ComputeNewtonResiduals(merit_, subproblem, iterate, iterate.shifted.active,
-                         iterate.shifted.lambda_plus,
-                         Vector::Zero(num_constraints_), &r_x, &r_lambda);
+                         iterate.shifted.lambda_plus, zero_shift_, &r_x,
+                         &r_lambda, &residual_multipliers_);
   KktSolveStats stats;
   // The regularization floor is counted as extra regularization, so that
   // re-solves that restore the unmasked H restore it too.
@@ -63,10 +78,12 @@ bool NewtonStep::Compute(const Subproblem& subproblem, const Iterate& iterate,
   bounds_->ComputeBindingSet(
       iterate.x,
       merit_.Gradient(subproblem, iterate.shifted, iterate.lambda, iterate.x));
-  const SparseMatrix unmasked_hessian = system_.hessian();
+  unmasked_hessian_ = system_.hessian();
+  const SparseMatrix& unmasked_hessian = unmasked_hessian_;
   if (regularization_floor_ > 0.0) system_.AddToDiagonal(regularization_floor_);
   const SparseMatrix& jacobian = merit_.evaluator().jacobian();
-  system_.Mask(bounds_->FixedTangents(static_cast<int>(r_x.size())), jacobian);
+  bounds_->FixedTangents(static_cast<int>(r_x.size()), &fixed_tangents_);
+  system_.Mask(fixed_tangents_, jacobian);
   if (!SolveForBindingSet(subproblem, iterate, r_x, r_lambda, dx, dlambda,
                           &stats, &extra_regularization, failure)) {
     return false;
@@ -78,14 +95,14 @@ bool NewtonStep::Compute(const Subproblem& subproblem, const Iterate& iterate,
   // fixed coordinate whose predicted Lagrangian gradient points into the
   // box (the step would rather move it inwards). Such steps are re-solved
   // with the corrected set (docs/algorithm.md, "Hard bounds").
-  const Vector first_dx = *dx;
-  const Vector first_dlambda = *dlambda;
-  const std::vector<int> first_binding = bounds_->binding();
+  first_dx_ = *dx;
+  first_dlambda_ = *dlambda;
+  first_binding_ = bounds_->binding();
   const double first_extra_regularization = extra_regularization;
   bool resolved = false;
   for (int resolve = 0; resolve < options_.max_num_binding_set_resolves;
        ++resolve) {
-    Vector predicted;
+    Vector& predicted = predicted_;
     const bool release = projector_->dense_blocks().empty() &&
                          stats.regularization + extra_regularization == 0.0;
     if (release) {
@@ -93,7 +110,8 @@ bool NewtonStep::Compute(const Subproblem& subproblem, const Iterate& iterate,
       predicted.noalias() +=
           unmasked_hessian.selfadjointView<Eigen::Lower>() * *dx;
       if (num_constraints_ > 0) {
-        Vector active_dlambda = *dlambda;
+        Vector& active_dlambda = active_dlambda_;
+        active_dlambda = *dlambda;
         for (int i = 0; i < num_constraints_; ++i) {
           if (!iterate.shifted.active[i]) active_dlambda[i] = 0.0;
         }
@@ -116,9 +134,9 @@ bool NewtonStep::Compute(const Subproblem& subproblem, const Iterate& iterate,
   if (resolved && !(merit_.ProjectedDirectionalDerivative(
                         subproblem, iterate.shifted, iterate.lambda, iterate.x,
                         *dx, *dlambda) < 0.0)) {
-    *dx = first_dx;
-    *dlambda = first_dlambda;
-    bounds_->set_binding(first_binding);
+    *dx = first_dx_;
+    *dlambda = first_dlambda_;
+    bounds_->set_binding(first_binding_);
     extra_regularization = first_extra_regularization;
     Remask(unmasked_hessian, extra_regularization);
   }
@@ -129,8 +147,8 @@ bool NewtonStep::Compute(const Subproblem& subproblem, const Iterate& iterate,
 void NewtonStep::Remask(const SparseMatrix& hessian, double regularization) {
   system_.Reset(hessian);
   if (regularization > 0.0) system_.AddToDiagonal(regularization);
-  system_.Mask(bounds_->FixedTangents(static_cast<int>(hessian.cols())),
-               merit_.evaluator().jacobian());
+  bounds_->FixedTangents(static_cast<int>(hessian.cols()), &fixed_tangents_);
+  system_.Mask(fixed_tangents_, merit_.evaluator().jacobian());
 }
 
 bool NewtonStep::SolveForBindingSet(const Subproblem& subproblem,
@@ -153,7 +171,8 @@ bool NewtonStep::SolveForBindingSet(const Subproblem& subproblem,
     }
     jacobian = &scaled_jacobian_;
   }
-  Vector fixed_r_x = r_x;
+  Vector& fixed_r_x = fixed_r_x_;
+  fixed_r_x = r_x;
   bounds_->ZeroBindingCoordinates(&fixed_r_x);
   if (!SolveWithStepLimit(subproblem, iterate, *jacobian, fixed_r_x, r_lambda,
                           dx, dlambda, stats, extra_regularization, failure)) {

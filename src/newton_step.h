@@ -8,6 +8,7 @@
 #define PROXNLP_SRC_NEWTON_STEP_H_
 
 #include <string>
+#include <vector>
 
 #include "Eigen/Core"
 #include "kkt_solver.h"
@@ -102,6 +103,22 @@ class NewtonStep {
   // δ added to H before the inertia correction of the next Newton step.
   double regularization_floor_ = 0.0;
   LinearSolverStatistics statistics_;
+  // Compute's workspace, kept so that a step allocates nothing once the
+  // sizes are known: the residuals, the unmasked H, the first solve's
+  // step and binding set, the predicted gradient of the re-solves, the
+  // mask of fixed coordinates, and the r_x with those zeroed.
+  Vector r_x_;
+  Vector r_lambda_;
+  Vector zero_shift_;
+  Vector residual_multipliers_;
+  Eigen::SparseMatrix<double> unmasked_hessian_;
+  Vector first_dx_;
+  Vector first_dlambda_;
+  std::vector<int> first_binding_;
+  Vector predicted_;
+  Vector active_dlambda_;
+  std::vector<bool> fixed_tangents_;
+  Vector fixed_r_x_;
 };
 
 }  // namespace proxnlp::internal

@@ -34,13 +34,16 @@ void ComputeNewtonResiduals(const MeritFunction& merit,
                             const std::vector<bool>& active,
                             const Eigen::VectorXd& plus,
                             const Eigen::VectorXd& shift, Eigen::VectorXd* r_x,
-                            Eigen::VectorXd* r_lambda) {
+                            Eigen::VectorXd* r_lambda,
+                            Eigen::VectorXd* workspace) {
   // λ⁺ is exactly 0 on the inactive rows of an indicator; a penalty's is
   // not (L1: ±w). On the active rows of a model read at s + J dx, Π_N's
   // affine piece at s is Π_N(s + J dx) − J dx.
   const Eigen::VectorXd& lambda = iterate.lambda;
   const int m = static_cast<int>(lambda.size());
-  Eigen::VectorXd lambda_active = lambda;
+  Eigen::VectorXd local;
+  Eigen::VectorXd& lambda_active = workspace != nullptr ? *workspace : local;
+  lambda_active = lambda;
   *r_lambda = subproblem.mu * (plus - lambda);
   for (int i = 0; i < m; ++i) {
     if (active[i]) {

@@ -51,7 +51,9 @@ class NewtonSystem {
 
 // The right-hand sides of the Newton system for the active set `active`,
 // with λ⁺ = plus and J dx = shift at which the active set was read (the
-// iterate's λ⁺ and 0 for the iterate's own active set):
+// iterate's λ⁺ and 0 for the iterate's own active set). `workspace`, when
+// given, holds the multipliers of r_x, so that the call allocates nothing
+// once it has the size:
 //   r_x = ∇F + Jᵀ(λ on active rows, λ⁺ on inactive ones) (+ prox),
 //   r_λ = μ(λ⁺ − λ), less J dx on the active rows.
 void ComputeNewtonResiduals(const MeritFunction& merit,
@@ -60,7 +62,8 @@ void ComputeNewtonResiduals(const MeritFunction& merit,
                             const std::vector<bool>& active,
                             const Eigen::VectorXd& plus,
                             const Eigen::VectorXd& shift, Eigen::VectorXd* r_x,
-                            Eigen::VectorXd* r_lambda);
+                            Eigen::VectorXd* r_lambda,
+                            Eigen::VectorXd* workspace = nullptr);
 
 }  // namespace proxnlp::internal
 

@@ -72,15 +72,32 @@ NlpScaling::Vector NlpScaling::ToScaledMultipliers(
 }
 
 NlpScaling::Vector NlpScaling::ToUserMultipliers(const Vector& lambda) const {
-  const Vector unscaled = lambda / objective_scale_;
-  return constraint_scales_.size() == 0
-             ? unscaled
-             : unscaled.cwiseProduct(constraint_scales_);
+  Vector user_lambda;
+  ToUserMultipliers(lambda, &user_lambda);
+  return user_lambda;
+}
+
+void NlpScaling::ToUserMultipliers(const Vector& lambda,
+                                   Vector* user_lambda) const {
+  if (constraint_scales_.size() == 0) {
+    *user_lambda = lambda / objective_scale_;
+  } else {
+    *user_lambda = (lambda / objective_scale_).cwiseProduct(constraint_scales_);
+  }
 }
 
 NlpScaling::Vector NlpScaling::ToUserConstraints(const Vector& c) const {
-  return constraint_scales_.size() == 0 ? c
-                                        : c.cwiseQuotient(constraint_scales_);
+  Vector user_c;
+  ToUserConstraints(c, &user_c);
+  return user_c;
+}
+
+void NlpScaling::ToUserConstraints(const Vector& c, Vector* user_c) const {
+  if (constraint_scales_.size() == 0) {
+    *user_c = c;
+  } else {
+    *user_c = c.cwiseQuotient(constraint_scales_);
+  }
 }
 
 }  // namespace proxnlp::internal

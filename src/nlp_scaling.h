@@ -60,8 +60,11 @@ class NlpScaling {
   Vector ToScaledMultipliers(const Vector& user_lambda) const;
   // The scaled problem's multipliers in the user's units: λ d / s.
   Vector ToUserMultipliers(const Vector& lambda) const;
+  // The same into `user_lambda` (no allocation once it has the size).
+  void ToUserMultipliers(const Vector& lambda, Vector* user_lambda) const;
   // Scaled rows d c in the user's units.
   Vector ToUserConstraints(const Vector& c) const;
+  void ToUserConstraints(const Vector& c, Vector* user_c) const;
   // s F, or a norm of s ∇F, in the user's units.
   double ToUserObjective(double scaled) const {
     return scaled / objective_scale_;

@@ -2,17 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace proxnlp::internal {
-namespace {
-
-std::string InertiaString(int num_positive, int num_negative, int num_zero) {
-  return "(" + std::to_string(num_positive) + ", " +
-         std::to_string(num_negative) + ", " + std::to_string(num_zero) + ")";
-}
-
-}  // namespace
 
 PivotInertia::PivotInertia(int n, int m)
     : n_(n), m_(m), hessian_diagonal_(n), off_diagonal_row_max_(n + m) {}
@@ -72,9 +65,13 @@ bool PivotInertia::HasWantedInertia(double delta, double mu,
     }
   }
   if (num_positive == n_ && num_negative == m_) return true;
-  *rejection = "inertia (+, -, 0) = " +
-               InertiaString(num_positive, num_negative, num_zero) + ", need " +
-               InertiaString(n_, m_, 0);
+  // Formatted in place: a rejected δ is routine in the inertia search, and
+  // the caller's string keeps its capacity from one trial to the next.
+  char text[128];
+  std::snprintf(text, sizeof(text),
+                "inertia (+, -, 0) = (%d, %d, %d), need (%d, %d, 0)",
+                num_positive, num_negative, num_zero, n_, m_);
+  rejection->assign(text);
   return false;
 }
 

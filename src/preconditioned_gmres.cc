@@ -2,16 +2,34 @@
 
 #include <algorithm>
 #include <cmath>
-#include <vector>
 
 namespace proxnlp::internal {
 
 using Vector = Eigen::VectorXd;
 
+void ReserveGmres(int size, int max_iterations, GmresWorkspace* workspace) {
+  GmresWorkspace& ws = *workspace;
+  const int k_max = std::max(1, max_iterations);
+  // It only grows: a solve with fewer iterations uses a corner.
+  if (ws.basis.rows() != size || ws.basis.cols() < k_max + 1) {
+    ws.basis.resize(size, std::max<Eigen::Index>(k_max + 1, ws.basis.cols()));
+  }
+  if (ws.hessenberg.rows() < k_max + 1 || ws.hessenberg.cols() < k_max) {
+    ws.hessenberg.resize(k_max + 1, k_max);
+    ws.cosines.resize(k_max);
+    ws.sines.resize(k_max);
+    ws.g.resize(k_max + 1);
+    ws.y.resize(k_max);
+  }
+  ws.w.resize(size);
+  ws.z.resize(size);
+}
+
 GmresResult SolveWithPreconditionedGmres(
-    const std::function<void(const Vector&, Vector*)>& multiply,
-    const std::function<bool(Vector*)>& precondition, const Vector& b,
-    int max_iterations, double tolerance, Vector* x) {
+    FunctionRef<void(const Vector&, Vector*)> multiply,
+    FunctionRef<bool(Vector*)> precondition, const Vector& b,
+    int max_iterations, double tolerance, Vector* x,
+    GmresWorkspace* workspace) {
   GmresResult result;
   const int size = static_cast<int>(b.size());
   x->setZero(size);
@@ -20,32 +38,37 @@ GmresResult SolveWithPreconditionedGmres(
     result.converged = true;
     return result;
   }
+  GmresWorkspace local;
+  GmresWorkspace& ws = workspace != nullptr ? *workspace : local;
   const int k_max = std::max(1, max_iterations);
-  // Arnoldi basis V (orthonormal vectors, allocated as the iteration
-  // needs them: one per iteration, each of b's size), Hessenberg H reduced
+  // Arnoldi basis V (orthonormal columns of b's size), Hessenberg H reduced
   // to upper triangular R by Givens rotations as it grows; g is the rotated
   // right-hand side β e₁, whose last entry is the residual norm.
-  std::vector<Vector> basis;
-  basis.reserve(k_max + 1);
-  Eigen::MatrixXd hessenberg = Eigen::MatrixXd::Zero(k_max + 1, k_max);
-  Vector cosines(k_max), sines(k_max);
-  Vector g = Vector::Zero(k_max + 1);
+  ReserveGmres(size, k_max, &ws);
+  auto hessenberg = ws.hessenberg.topLeftCorner(k_max + 1, k_max);
+  hessenberg.setZero();
+  Vector& cosines = ws.cosines;
+  Vector& sines = ws.sines;
+  auto g = ws.g.head(k_max + 1);
+  g.setZero();
   g[0] = b_norm;
-  basis.push_back(b / b_norm);
-  Vector w, z;
+  auto basis = [&ws](int i) { return ws.basis.col(i); };
+  basis(0) = b / b_norm;
+  Vector& w = ws.w;
+  Vector& z = ws.z;
   int k = 0;
   double residual = b_norm;
   while (k < k_max) {
-    z = basis[k];
+    z = basis(k);
     if (!precondition(&z) || !z.allFinite()) break;
     multiply(z, &w);
     // Modified Gram–Schmidt, twice: the basis must stay orthogonal to
     // rounding for the residual estimate to be trusted.
     for (int pass = 0; pass < 2; ++pass) {
       for (int i = 0; i <= k; ++i) {
-        const double h = basis[i].dot(w);
+        const double h = basis(i).dot(w);
         hessenberg(i, k) += h;
-        w -= h * basis[i];
+        w -= h * basis(i);
       }
     }
     const double w_norm = w.norm();
@@ -67,17 +90,19 @@ GmresResult SolveWithPreconditionedGmres(
     ++k;
     residual = std::abs(g[k]);
     if (residual <= tolerance * b_norm || w_norm == 0.0) break;
-    basis.push_back(w / w_norm);
+    basis(k) = w / w_norm;
   }
   result.num_iterations = k;
   if (k == 0) return result;
-  const Vector y =
-      hessenberg.topLeftCorner(k, k).triangularView<Eigen::Upper>().solve(
-          g.head(k));
-  Vector combination = Vector::Zero(size);
-  for (int i = 0; i < k; ++i) combination += y[i] * basis[i];
-  if (!precondition(&combination) || !combination.allFinite()) return result;
-  *x = combination;
+  auto y = ws.y.head(k);
+  y = g.head(k);
+  hessenberg.topLeftCorner(k, k).triangularView<Eigen::Upper>().solveInPlace(
+      y);
+  // The combination V y, built in z.
+  z.setZero();
+  for (int i = 0; i < k; ++i) z += y[i] * basis(i);
+  if (!precondition(&z) || !z.allFinite()) return result;
+  *x = z;
   result.residual_norm = residual;
   result.converged = residual <= tolerance * b_norm;
   return result;

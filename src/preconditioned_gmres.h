@@ -6,9 +6,8 @@
 #ifndef PROXNLP_SRC_PRECONDITIONED_GMRES_H_
 #define PROXNLP_SRC_PRECONDITIONED_GMRES_H_
 
-#include <functional>
-
 #include "Eigen/Core"
+#include "function_ref.h"
 
 namespace proxnlp::internal {
 
@@ -22,12 +21,29 @@ struct GmresResult {
 // multiply(v, out): out = A v. precondition(v): v ← P v, false on failure.
 // Stops when the estimated residual is at most `tolerance` · ‖b‖₂ or after
 // max_iterations; x is then the best iterate found (0 when b = 0).
+// The storage of one GMRES solve (the Arnoldi basis, the Hessenberg
+// matrix, the rotations), kept by a caller that solves again and again so
+// that no solve allocates once the sizes have been seen.
+struct GmresWorkspace {
+  Eigen::MatrixXd basis;
+  Eigen::MatrixXd hessenberg;
+  Eigen::VectorXd cosines;
+  Eigen::VectorXd sines;
+  Eigen::VectorXd g;
+  Eigen::VectorXd w;
+  Eigen::VectorXd z;
+  Eigen::VectorXd y;
+};
+
+// Gives `workspace` the sizes of a solve of `size` unknowns with up to
+// `max_iterations` iterations.
+void ReserveGmres(int size, int max_iterations, GmresWorkspace* workspace);
+
 GmresResult SolveWithPreconditionedGmres(
-    const std::function<void(const Eigen::VectorXd&, Eigen::VectorXd*)>&
-        multiply,
-    const std::function<bool(Eigen::VectorXd*)>& precondition,
-    const Eigen::VectorXd& b, int max_iterations, double tolerance,
-    Eigen::VectorXd* x);
+    FunctionRef<void(const Eigen::VectorXd&, Eigen::VectorXd*)> multiply,
+    FunctionRef<bool(Eigen::VectorXd*)> precondition, const Eigen::VectorXd& b,
+    int max_iterations, double tolerance, Eigen::VectorXd* x,
+    GmresWorkspace* workspace = nullptr);
 
 }  // namespace proxnlp::internal
 

@@ -1,7 +1,6 @@
 #include "step_search.h"
 
 #include <algorithm>
-#include <functional>
 #include <limits>
 #include <utility>
 
@@ -20,28 +19,57 @@ constexpr int kSecondOrderGmresIterations = 10;
 
 StepSearch::StepSearch(const StepSearchOptions& options, Evaluator* evaluator,
                        const MeritFunction& merit)
-    : options_(options), evaluator_(evaluator), merit_(merit) {}
+    : options_(options), evaluator_(evaluator), merit_(merit) {
+  // The workspace at its sizes now, so that no iteration allocates it.
+  const auto n = evaluator->gradient().size();
+  const auto m = evaluator->constraints().size();
+  for (Vector* v : {&correction_, &more_, &scaled_step_, &zero_r_x_}) {
+    v->resize(n);
+  }
+  for (Vector* v : {&trial_lambda_, &c_trial_, &correction_dlambda_,
+                    &more_dlambda_, &linearization_error_,
+                    &correction_r_lambda_}) {
+    v->resize(m);
+  }
+  if (options_.nonmonotone_memory > 0) {
+    recent_merits_.assign(options_.nonmonotone_memory, 0.0);
+  }
+}
 
 void StepSearch::StartSubproblem() {
-  recent_merits_.clear();
+  num_recent_merits_ = 0;
+  oldest_recent_merit_ = 0;
   monotone_ = false;
 }
 
 void StepSearch::Remember(double merit) {
-  if (options_.nonmonotone_memory <= 0) return;
-  recent_merits_.push_back(merit);
-  if (static_cast<int>(recent_merits_.size()) > options_.nonmonotone_memory) {
-    recent_merits_.pop_front();
+  const int capacity = options_.nonmonotone_memory;
+  if (capacity <= 0) return;
+  if (static_cast<int>(recent_merits_.size()) != capacity) {
+    recent_merits_.assign(capacity, 0.0);
+    num_recent_merits_ = 0;
+    oldest_recent_merit_ = 0;
+  }
+  if (num_recent_merits_ < capacity) {
+    recent_merits_[(oldest_recent_merit_ + num_recent_merits_) % capacity] =
+        merit;
+    ++num_recent_merits_;
+  } else {
+    recent_merits_[oldest_recent_merit_] = merit;
+    oldest_recent_merit_ = (oldest_recent_merit_ + 1) % capacity;
   }
 }
 
 bool StepSearch::ComputeSecondOrderCorrection(
     const NewtonStep& newton, const Subproblem& subproblem,
     const Iterate& iterate, const Vector& c, const Vector& c_full,
-    const Vector& dx, Vector* correction, Vector* correction_dlambda) const {
-  const Vector error = c_full - c - evaluator_->jacobian() * dx;
+    const Vector& dx, Vector* correction, Vector* correction_dlambda) {
+  Vector& error = linearization_error_;
+  error = c_full - c;
+  error.noalias() -= evaluator_->jacobian() * dx;
   const int m = static_cast<int>(c.size());
-  Vector r_lambda = Vector::Zero(m);
+  Vector& r_lambda = correction_r_lambda_;
+  r_lambda.setZero(m);
   bool curved = false;
   for (int i = 0; i < m; ++i) {
     if (!iterate.shifted.active[i]) continue;
@@ -49,12 +77,12 @@ bool StepSearch::ComputeSecondOrderCorrection(
     curved = curved || error[i] != 0.0;
   }
   if (!curved) return false;
+  zero_r_x_.setZero(dx.size());
   const NewtonSystem& system = newton.system();
   if (!newton.kkt()->SolveWithLastFactorization(
           system.hessian(), system.jacobian(evaluator_->jacobian()),
-          iterate.shifted.active, subproblem.mu, Vector::Zero(dx.size()),
-          r_lambda, kSecondOrderGmresIterations, correction,
-          correction_dlambda)) {
+          iterate.shifted.active, subproblem.mu, zero_r_x_, r_lambda,
+          kSecondOrderGmresIterations, correction, correction_dlambda)) {
     return false;
   }
   merit_.bounds().ZeroBindingCoordinates(correction);
@@ -78,16 +106,19 @@ bool StepSearch::Search(const NewtonStep& newton, const Subproblem& subproblem,
       merit_.Value(subproblem, evaluator_->cost(), c, lambda, x);
 
   trial_x_.resize(x.size());
-  Vector c_trial;
+  Vector& c_trial = c_trial_;
   // Why the last rejected trial was rejected, for the failure message.
   std::string trial_error;
   // The correction d of the curved path x ⊕ (α dx + α² d), λ + α dλ +
-  // α² dλ_d; empty on the straight path.
-  Vector correction, correction_dlambda;
-  auto path_step = [&](double alpha) {
-    Vector scaled_step = alpha * dx;
-    if (correction.size() > 0) scaled_step += (alpha * alpha) * correction;
-    return scaled_step;
+  // α² dλ_d, when has_correction_; the straight path otherwise.
+  has_correction_ = false;
+  Vector& correction = correction_;
+  Vector& correction_dlambda = correction_dlambda_;
+  // α dx + α² d into scaled_step_.
+  auto path_step = [&](double alpha) -> const Vector& {
+    scaled_step_ = alpha * dx;
+    if (has_correction_) scaled_step_ += (alpha * alpha) * correction;
+    return scaled_step_;
   };
   // The merit and F at the last trial, which is the accepted one on success.
   double trial_merit = 0.0;
@@ -95,7 +126,7 @@ bool StepSearch::Search(const NewtonStep& newton, const Subproblem& subproblem,
   const double cost0 = evaluator_->cost();
   auto merit_at = [&](double alpha) {
     double cost_trial = 0.0;
-    const Vector scaled_step = path_step(alpha);
+    const Vector& scaled_step = path_step(alpha);
     if (!evaluator_->Plus(x.data(), scaled_step.data(), trial_x_.data())) {
       trial_error = "Plus gave a non-finite or invalid point";
       return std::numeric_limits<double>::infinity();
@@ -107,7 +138,7 @@ bool StepSearch::Search(const NewtonStep& newton, const Subproblem& subproblem,
       return std::numeric_limits<double>::infinity();
     }
     trial_lambda_ = lambda + alpha * dlambda;
-    if (correction.size() > 0) {
+    if (has_correction_) {
       trial_lambda_ += (alpha * alpha) * correction_dlambda;
     }
     trial_merit =
@@ -121,31 +152,33 @@ bool StepSearch::Search(const NewtonStep& newton, const Subproblem& subproblem,
   // error at α = 1 and keeps the slope at α = 0. Each bend adds the
   // correction of the error left at the last corrected full step, as
   // IPOPT's repeated second-order corrections do.
-  std::function<bool()> bend;
-  if (options_.line_search.max_bends > 0 && c.size() > 0 &&
-      !projector.has_penalties() && projector.dense_blocks().empty()) {
-    bend = [&] {
-      Vector more, more_dlambda;
-      if (!ComputeSecondOrderCorrection(newton, subproblem, iterate, c, c_trial,
-                                        dx, &more, &more_dlambda)) {
-        return false;
-      }
-      if (correction.size() == 0) {
-        correction = std::move(more);
-        correction_dlambda = std::move(more_dlambda);
-      } else {
-        correction += more;
-        correction_dlambda += more_dlambda;
-      }
-      return true;
-    };
-  }
+  const bool may_bend = options_.line_search.max_bends > 0 && c.size() > 0 &&
+                        !projector.has_penalties() &&
+                        projector.dense_blocks().empty();
+  auto bend = [&] {
+    if (!may_bend) return false;
+    if (!ComputeSecondOrderCorrection(newton, subproblem, iterate, c, c_trial,
+                                      dx, &more_, &more_dlambda_)) {
+      return false;
+    }
+    if (!has_correction_) {
+      correction = more_;
+      correction_dlambda = more_dlambda_;
+      has_correction_ = true;
+    } else {
+      correction += more_;
+      correction_dlambda += more_dlambda_;
+    }
+    return true;
+  };
   // Nonmonotone test (Grippo, Lampariello and Lucidi): compare with the
   // largest merit of the last few iterations of this subproblem, so that
   // full Newton steps along curved constraints are not cut short.
   double reference = -std::numeric_limits<double>::infinity();
   if (!monotone_) {
-    for (double merit : recent_merits_) reference = std::max(reference, merit);
+    for (int k = 0; k < num_recent_merits_; ++k) {
+      reference = std::max(reference, recent_merits_[k]);
+    }
   }
   const LineSearchResult search =
       ArmijoBacktracking(options_.line_search, merit0, directional_derivative,
@@ -158,7 +191,8 @@ bool StepSearch::Search(const NewtonStep& newton, const Subproblem& subproblem,
   // (docs/algorithm.md, "The line search").
   if (bounds.only_bound_rows() && !monotone_ && search.step_size > 0.0 &&
       trial_merit > merit0) {
-    Vector full_step(x.size());
+    Vector& full_step = scaled_step_;
+    full_step.resize(x.size());
     monotone_ = evaluator_->Plus(x.data(), dx.data(), full_step.data()) &&
                 bounds.Project(&full_step);
   }
@@ -186,8 +220,8 @@ bool StepSearch::Retreat(const Vector& x_old, const Vector& lambda_old,
   for (double alpha = 0.5 * step->step_size;; alpha *= 0.5) {
     // Below the smallest step, the current iterate is the last try.
     if (alpha < options_.line_search.min_step_size) alpha = 0.0;
-    const Vector scaled_step = alpha * dx;
-    if (evaluator_->Plus(x_old.data(), scaled_step.data(), x->data())) {
+    scaled_step_ = alpha * dx;
+    if (evaluator_->Plus(x_old.data(), scaled_step_.data(), x->data())) {
       merit_.bounds().Project(x);
       *lambda = lambda_old + alpha * dlambda;
       if (evaluator_->EvaluateDerivatives(x->data(), *lambda, error)) {

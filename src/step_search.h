@@ -7,8 +7,8 @@
 #ifndef PROXNLP_SRC_STEP_SEARCH_H_
 #define PROXNLP_SRC_STEP_SEARCH_H_
 
-#include <deque>
 #include <string>
+#include <vector>
 
 #include "Eigen/Core"
 #include "evaluator.h"
@@ -63,7 +63,7 @@ class StepSearch {
                                     const Iterate& iterate, const Vector& c,
                                     const Vector& c_full, const Vector& dx,
                                     Vector* correction,
-                                    Vector* correction_dlambda) const;
+                                    Vector* correction_dlambda);
   // Remembers the merit at the start of a search for the nonmonotone test.
   void Remember(double merit);
 
@@ -72,8 +72,27 @@ class StepSearch {
   const MeritFunction& merit_;
   Vector trial_x_;
   Vector trial_lambda_;
-  // Merits at the last iterations of the current subproblem.
-  std::deque<double> recent_merits_;
+  // Merits at the last nonmonotone_memory iterations of the current
+  // subproblem, a ring (so that remembering one allocates nothing): the
+  // first num_recent_merits_ entries are used, oldest_recent_merit_ is the
+  // next to be replaced once it is full.
+  std::vector<double> recent_merits_;
+  int oldest_recent_merit_ = 0;
+  int num_recent_merits_ = 0;
+  // Workspace of Search and ComputeSecondOrderCorrection, kept so that an
+  // iteration allocates nothing once the sizes are known: the constraints
+  // at the trial, the path's correction (when has_correction_) and one
+  // more bend's, the step along the path, and the correction's system.
+  Vector c_trial_;
+  Vector correction_;
+  Vector correction_dlambda_;
+  bool has_correction_ = false;
+  Vector more_;
+  Vector more_dlambda_;
+  Vector scaled_step_;
+  Vector linearization_error_;
+  Vector correction_r_lambda_;
+  Vector zero_r_x_;
   // The rest of the current subproblem uses the monotone test.
   bool monotone_ = false;
   int num_evaluations_ = 0;

@@ -10,7 +10,15 @@ namespace proxnlp::internal {
 Termination::Termination(const TerminationOptions& options, double start_time)
     : options_(options),
       start_time_(start_time),
-      previous_iteration_end_(WallTimeInSeconds()) {}
+      previous_iteration_end_(WallTimeInSeconds()) {
+  // Room for the rows of a typical solve at once, so that recording an
+  // iteration does not allocate; longer solves grow the log geometrically.
+  constexpr int kReservedRows = 256;
+  const int rows = std::max(1, std::min(options.max_num_iterations + 1,
+                                        kReservedRows));
+  iterations_.reserve(rows);
+  complementarities_.reserve(rows);
+}
 
 const IterationSummary& Termination::Record(const IterateReport& report) {
   const double now = WallTimeInSeconds();

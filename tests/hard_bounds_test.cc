@@ -151,7 +151,9 @@ TEST_F(HardBoundsTest, BindingSetFromTheMeritGradient) {
   const VectorXd x = V(0.0, -1.0, 0.5);
   bounds().ComputeBindingSet(x, V(1.0, -1.0, 2.0));
   EXPECT_EQ(bounds().binding(), std::vector<int>({0, 2}));
-  EXPECT_EQ(bounds().FixedTangents(3), std::vector<bool>({true, false, true}));
+  std::vector<bool> fixed;
+  bounds().FixedTangents(3, &fixed);
+  EXPECT_EQ(fixed, std::vector<bool>({true, false, true}));
   VectorXd v = V(4.0, 5.0, 6.0);
   bounds().ZeroBindingCoordinates(&v);
   EXPECT_EQ(v, V(0.0, 5.0, 0.0));

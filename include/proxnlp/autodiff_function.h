@@ -149,9 +149,14 @@ class AutoDiffFunction final
     if (all_weights_zero) return true;
 
     /// On the heap: a jet holds (n + 1)(n + 2)/2 doubles, too many to put
-    /// n + num_outputs of them on the stack for the larger n.
-    std::vector<SecondOrderScalar> inputs;
-    inputs.reserve(n);
+    /// n + num_outputs of them on the stack for the larger n. One buffer per
+    /// thread and instantiation, kept from call to call, so that a Newton
+    /// iteration allocates nothing (a function object may be shared by
+    /// blocks evaluated on several threads, so not a member).
+    thread_local std::vector<SecondOrderScalar> storage;
+    storage.clear();
+    storage.reserve(n + num_outputs);
+    std::vector<SecondOrderScalar>& inputs = storage;
     constexpr std::array<int, sizeof...(Ns)> kBlockSizes = {Ns...};
     std::array<const SecondOrderScalar*, sizeof...(Ns)> blocks;
     for (int b = 0, offset = 0; b < static_cast<int>(sizeof...(Ns)); ++b) {
@@ -164,9 +169,10 @@ class AutoDiffFunction final
       blocks[b] = inputs.data() + offset;
       offset += kBlockSizes[b];
     }
-    std::vector<SecondOrderScalar> outputs(num_outputs);
+    storage.resize(n + num_outputs);
+    SecondOrderScalar* outputs = storage.data() + n;
     if (!ceres::internal::VariadicEvaluate<ParameterDims>(
-            *functor_, blocks.data(), outputs.data())) {
+            *functor_, blocks.data(), outputs)) {
       return false;
     }
 
