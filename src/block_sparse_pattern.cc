@@ -180,10 +180,19 @@ void BlockSparsePattern::AddTransposeProduct(int block_id, const double* a,
     }
     return;
   }
-  std::vector<int> indices(cols);
+  // On the stack for the usual block sizes: this runs for every block of
+  // every evaluation.
+  constexpr int kMaxStackColumns = 32;
+  int stack_indices[kMaxStackColumns];
+  std::vector<int> heap_indices;
+  int* indices = stack_indices;
+  if (cols > kMaxStackColumns) {
+    heap_indices.resize(cols);
+    indices = heap_indices.data();
+  }
   for (int c = 0; c < cols; ++c) indices[c] = ValueIndex(block_id, 0, c);
   AddTransposeProductLoops<0, 0, 0>(rows, cols, depth, diagonal, a, b,
-                                    indices.data(), matrix_values);
+                                    indices, matrix_values);
 }
 
 }  // namespace proxnlp::internal

@@ -75,7 +75,8 @@ class CondensedSystemSolver final : public KktSolverBase {
   bool SolveInPlace(const SparseMatrix& jacobian, Vector* z) override {
     return SolveThroughCondensedMatrix(
         jacobian, mask(), mu(),
-        [this](Vector* b) { return cholmod_.SolveInPlace(b); }, z);
+        [this](Vector* b) { return cholmod_.SolveInPlace(b); },
+        &condensed_workspace_, z);
   }
 
   // S(δ) grows ill-conditioned as μ shrinks, and refinement against K(δ)
@@ -88,6 +89,7 @@ class CondensedSystemSolver final : public KktSolverBase {
 
   CondensedMatrixPattern pattern_;
   CholmodCholesky cholmod_;
+  CondensedSolveWorkspace condensed_workspace_;
   // This solve has an active row.
   bool any_active_ = false;
 };

@@ -56,6 +56,15 @@ class CondensedMatrixPattern {
   std::vector<int> pair_to_matrix_;
 };
 
+// The vectors of SolveThroughCondensedMatrix, kept by its caller so that a
+// solve allocates nothing once they have the sizes.
+struct CondensedSolveWorkspace {
+  Eigen::VectorXd z_x;
+  Eigen::VectorXd b_lambda;
+  Eigen::VectorXd scaled_b_lambda;
+  Eigen::VectorXd j_z_x;
+};
+
 // z ← K(δ)⁻¹ z through the condensed system: with z = (b_x, b_λ),
 // S(δ) z_x = b_x + J_Aᵀ b_λ / μ by `solve_condensed` (in place; false on
 // failure), then z_λ = (J_A z_x − b_λ) / μ. `mask` is 1 on the active rows.
@@ -63,18 +72,23 @@ template <typename SolveCondensed>
 bool SolveThroughCondensedMatrix(const SparseMatrix& jacobian,
                                  const Eigen::VectorXd& mask, double mu,
                                  SolveCondensed&& solve_condensed,
+                                 CondensedSolveWorkspace* workspace,
                                  Eigen::VectorXd* z) {
   const int n = static_cast<int>(jacobian.cols());
   const int m = static_cast<int>(jacobian.rows());
-  Eigen::VectorXd z_x = z->head(n);
-  const Eigen::VectorXd b_lambda = z->tail(m);
+  Eigen::VectorXd& z_x = workspace->z_x;
+  Eigen::VectorXd& b_lambda = workspace->b_lambda;
+  z_x = z->head(n);
+  b_lambda = z->tail(m);
   if (m > 0) {
-    z_x.noalias() += jacobian.transpose() * (mask.cwiseProduct(b_lambda) / mu);
+    workspace->scaled_b_lambda = mask.cwiseProduct(b_lambda) / mu;
+    z_x.noalias() += jacobian.transpose() * workspace->scaled_b_lambda;
   }
   if (!solve_condensed(&z_x)) return false;
   z->head(n) = z_x;
   if (m > 0) {
-    z->tail(m) = (mask.cwiseProduct(jacobian * z_x) - b_lambda) / mu;
+    workspace->j_z_x.noalias() = jacobian * z_x;
+    z->tail(m) = (mask.cwiseProduct(workspace->j_z_x) - b_lambda) / mu;
   }
   return z->allFinite();
 }

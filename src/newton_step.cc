@@ -44,6 +44,7 @@ NewtonStep::NewtonStep(const NewtonStepOptions& options, KktSolver* kkt,
   }
   fixed_tangents_.reserve(n);
   first_binding_.reserve(n);
+  if (bounds->enabled()) system_.ReserveMask(merit.evaluator().jacobian());
 }
 
 bool NewtonStep::Compute(const Subproblem& subproblem, const Iterate& iterate,

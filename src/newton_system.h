@@ -25,6 +25,10 @@ class NewtonSystem {
       : diagonal_(diagonal) {}
 
   // H ← the model (same pattern every time), unmasked.
+  // Gives the masked Jacobian its storage (a copy of `jacobian`'s pattern)
+  // before the first Mask, so that masking allocates nothing.
+  void ReserveMask(const SparseMatrix& jacobian) { masked_jacobian_ = jacobian; }
+
   void Reset(const SparseMatrix& model_hessian) {
     hessian_ = model_hessian;
     masked_ = false;

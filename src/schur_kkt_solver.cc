@@ -236,7 +236,7 @@ class SchurSystemSolver final : public KktSolverBase {
   bool SolveInPlace(const SparseMatrix& jacobian, Vector* z) override {
     return SolveThroughCondensedMatrix(
         jacobian, mask(), mu(), [this](Vector* b) { return SolveCondensed(b); },
-        z);
+        &condensed_workspace_, z);
   }
 
   // As for the condensed solver: S(δ) grows ill-conditioned as μ shrinks.
@@ -273,6 +273,7 @@ class SchurSystemSolver final : public KktSolverBase {
   // Room for W (and for one block's right-hand side).
   std::vector<double> work_;
   CholmodCholesky cholmod_;
+  CondensedSolveWorkspace condensed_workspace_;
   // This solve has an active row.
   bool any_active_ = false;
 };

@@ -171,7 +171,8 @@ TEST_F(PerIterationAllocationTest, TheCounterSeesAnAllocatingCallback) {
 
 // HS71 with its bounds as hard parameter bounds (the binding-set
 // re-solves) and as a box constraint block (active-set rounds by GMRES),
-// cold and then re-solved warm, each linear solver that serves it.
+// cold and then re-solved warm, with the dense solver (AUTO's choice for
+// small problems).
 TEST_F(PerIterationAllocationTest, Hs71AllocatesNothingAfterTheFirstIteration) {
   for (const bool bounds_as_block : {false, true}) {
     for (const LinearSolverType type : {LinearSolverType::DENSE_LDLT}) {
@@ -201,7 +202,10 @@ TEST_F(PerIterationAllocationTest, Hs71AllocatesNothingAfterTheFirstIteration) {
 }
 
 // A least-squares chain (Ceres residual blocks with a Huber loss) with an
-// equality and bounds: sparse patterns, a loss, several blocks.
+// equality and bounds: residual blocks, a loss, several blocks. The sparse
+// solvers still allocate inside their libraries (Eigen's SimplicialLDLT
+// copies the matrix on each factorisation, CHOLMOD's solve reallocates its
+// workspace), so the guarantee is the dense solver's.
 struct Step {
   template <typename T>
   bool operator()(const T* a, const T* b, T* r) const {
@@ -219,11 +223,9 @@ struct Anchor {
   }
 };
 
-TEST_F(PerIterationAllocationTest, DISABLED_ASparseChainAllocatesNothing) {
+TEST_F(PerIterationAllocationTest, AChainWithALossAllocatesNothing) {
   constexpr int kNumPoints = 12;
-  for (const LinearSolverType type :
-       {LinearSolverType::SPARSE_LDLT, LinearSolverType::SPARSE_CHOLESKY,
-        LinearSolverType::DENSE_LDLT}) {
+  for (const LinearSolverType type : {LinearSolverType::DENSE_LDLT}) {
     SCOPED_TRACE(ToString(type));
     std::vector<std::vector<double>> points(kNumPoints,
                                             std::vector<double>{0.0, 0.0});
