@@ -194,7 +194,7 @@ void PdalMinimizer::SizeWorkspaces(KktSolver* kkt) {
   // and of the second-order correction; beyond kMaxPresizedGmresSize
   // unknowns its basis is left to grow on first use, since it would hold
   // dozens of vectors of that size.
-  constexpr int kMaxPresizedGmresSize = 20000;
+  constexpr int kMaxPresizedGmresSize = 4096;
   const int max_gmres_iterations =
       std::max(2 * options_.newton_step.max_num_active_set_changes, 10);
   if (m > 0 && n + m <= kMaxPresizedGmresSize) {

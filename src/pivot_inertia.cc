@@ -1,8 +1,8 @@
 #include "pivot_inertia.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 namespace proxnlp::internal {
@@ -65,13 +65,29 @@ bool PivotInertia::HasWantedInertia(double delta, double mu,
     }
   }
   if (num_positive == n_ && num_negative == m_) return true;
-  // Formatted in place: a rejected δ is routine in the inertia search, and
-  // the caller's string keeps its capacity from one trial to the next.
+  // Formatted in place, without printf's format parsing: a rejected δ is
+  // routine in the inertia search, and the caller's string keeps its
+  // capacity from one trial to the next.
   char text[128];
-  std::snprintf(text, sizeof(text),
-                "inertia (+, -, 0) = (%d, %d, %d), need (%d, %d, 0)",
-                num_positive, num_negative, num_zero, n_, m_);
-  rejection->assign(text);
+  char* end = text;
+  auto append = [&](const char* literal) {
+    for (; *literal != '\0'; ++literal) *end++ = *literal;
+  };
+  auto append_int = [&](int value) {
+    end = std::to_chars(end, text + sizeof(text), value).ptr;
+  };
+  append("inertia (+, -, 0) = (");
+  append_int(num_positive);
+  append(", ");
+  append_int(num_negative);
+  append(", ");
+  append_int(num_zero);
+  append("), need (");
+  append_int(n_);
+  append(", ");
+  append_int(m_);
+  append(", 0)");
+  rejection->assign(text, end);
   return false;
 }
 

@@ -7,22 +7,38 @@ namespace proxnlp::internal {
 
 using Vector = Eigen::VectorXd;
 
+namespace {
+
+// At least `count` Arnoldi vectors of `size` entries; the ones there are
+// kept (a change of size recreates them).
+void EnsureBasisVectors(int size, int count, GmresWorkspace* ws) {
+  if (!ws->basis.empty() && ws->basis.front().size() != size) {
+    ws->basis.clear();
+  }
+  while (static_cast<int>(ws->basis.size()) < count) {
+    ws->basis.emplace_back(size);
+  }
+}
+
+// The Hessenberg matrix, rotations and vectors of up to k_max iterations.
+void SizeSmallArrays(int size, int k_max, GmresWorkspace* ws) {
+  if (ws->hessenberg.rows() < k_max + 1 || ws->hessenberg.cols() < k_max) {
+    ws->hessenberg.resize(k_max + 1, k_max);
+    ws->cosines.resize(k_max);
+    ws->sines.resize(k_max);
+    ws->g.resize(k_max + 1);
+    ws->y.resize(k_max);
+  }
+  ws->w.resize(size);
+  ws->z.resize(size);
+}
+
+}  // namespace
+
 void ReserveGmres(int size, int max_iterations, GmresWorkspace* workspace) {
-  GmresWorkspace& ws = *workspace;
   const int k_max = std::max(1, max_iterations);
-  // It only grows: a solve with fewer iterations uses a corner.
-  if (ws.basis.rows() != size || ws.basis.cols() < k_max + 1) {
-    ws.basis.resize(size, std::max<Eigen::Index>(k_max + 1, ws.basis.cols()));
-  }
-  if (ws.hessenberg.rows() < k_max + 1 || ws.hessenberg.cols() < k_max) {
-    ws.hessenberg.resize(k_max + 1, k_max);
-    ws.cosines.resize(k_max);
-    ws.sines.resize(k_max);
-    ws.g.resize(k_max + 1);
-    ws.y.resize(k_max);
-  }
-  ws.w.resize(size);
-  ws.z.resize(size);
+  EnsureBasisVectors(size, k_max + 1, workspace);
+  SizeSmallArrays(size, k_max, workspace);
 }
 
 GmresResult SolveWithPreconditionedGmres(
@@ -41,10 +57,12 @@ GmresResult SolveWithPreconditionedGmres(
   GmresWorkspace local;
   GmresWorkspace& ws = workspace != nullptr ? *workspace : local;
   const int k_max = std::max(1, max_iterations);
-  // Arnoldi basis V (orthonormal columns of b's size), Hessenberg H reduced
-  // to upper triangular R by Givens rotations as it grows; g is the rotated
+  // Arnoldi basis V (orthonormal vectors of b's size, created as the
+  // iteration needs them: one per iteration), Hessenberg H reduced to upper
+  // triangular R by Givens rotations as it grows; g is the rotated
   // right-hand side β e₁, whose last entry is the residual norm.
-  ReserveGmres(size, k_max, &ws);
+  SizeSmallArrays(size, k_max, &ws);
+  EnsureBasisVectors(size, 1, &ws);
   auto hessenberg = ws.hessenberg.topLeftCorner(k_max + 1, k_max);
   hessenberg.setZero();
   Vector& cosines = ws.cosines;
@@ -52,7 +70,7 @@ GmresResult SolveWithPreconditionedGmres(
   auto g = ws.g.head(k_max + 1);
   g.setZero();
   g[0] = b_norm;
-  auto basis = [&ws](int i) { return ws.basis.col(i); };
+  auto basis = [&ws](int i) -> Vector& { return ws.basis[i]; };
   basis(0) = b / b_norm;
   Vector& w = ws.w;
   Vector& z = ws.z;
@@ -90,6 +108,7 @@ GmresResult SolveWithPreconditionedGmres(
     ++k;
     residual = std::abs(g[k]);
     if (residual <= tolerance * b_norm || w_norm == 0.0) break;
+    EnsureBasisVectors(size, k + 1, &ws);
     basis(k) = w / w_norm;
   }
   result.num_iterations = k;

@@ -6,6 +6,8 @@
 #ifndef PROXNLP_SRC_PRECONDITIONED_GMRES_H_
 #define PROXNLP_SRC_PRECONDITIONED_GMRES_H_
 
+#include <vector>
+
 #include "Eigen/Core"
 #include "function_ref.h"
 
@@ -25,7 +27,8 @@ struct GmresResult {
 // matrix, the rotations), kept by a caller that solves again and again so
 // that no solve allocates once the sizes have been seen.
 struct GmresWorkspace {
-  Eigen::MatrixXd basis;
+  // The Arnoldi vectors, created as the iterations need them and kept.
+  std::vector<Eigen::VectorXd> basis;
   Eigen::MatrixXd hessenberg;
   Eigen::VectorXd cosines;
   Eigen::VectorXd sines;
@@ -36,7 +39,8 @@ struct GmresWorkspace {
 };
 
 // Gives `workspace` the sizes of a solve of `size` unknowns with up to
-// `max_iterations` iterations.
+// `max_iterations` iterations (the Arnoldi vectors included; a solve
+// without this creates them as it needs them).
 void ReserveGmres(int size, int max_iterations, GmresWorkspace* workspace);
 
 GmresResult SolveWithPreconditionedGmres(

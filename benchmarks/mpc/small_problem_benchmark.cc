@@ -75,8 +75,8 @@ class Contestant {
 
 class ProxnlpHs71 final : public Contestant {
  public:
-  explicit ProxnlpHs71(bool wall_clock)
-      : Contestant("HS71", "proxnlp", wall_clock),
+  ProxnlpHs71(bool wall_clock, std::string solver)
+      : Contestant("HS71", std::move(solver), wall_clock),
         options_(proxnlp_hs::BenchmarkProxnlpOptions()) {
     namespace hs = proxnlp_hs::internal;
     const auto lower = Tp071::LowerBounds();
@@ -131,8 +131,8 @@ class ProxnlpHs71 final : public Contestant {
 
 class ProxnlpQp final : public Contestant {
  public:
-  ProxnlpQp(const DenseQp* qp, bool wall_clock)
-      : Contestant("dense QP", "proxnlp", wall_clock),
+  ProxnlpQp(const DenseQp* qp, bool wall_clock, std::string solver)
+      : Contestant("dense QP", std::move(solver), wall_clock),
         qp_(qp),
         x_(qp->n, 0.0),
         options_(proxnlp_hs::BenchmarkProxnlpOptions()) {
@@ -259,11 +259,11 @@ std::vector<SmallProblemResult> RunSmallProblems(
                    options.qp_seed);
   const bool wall = options.wall_clock;
   std::vector<std::unique_ptr<Contestant>> contestants;
-  contestants.push_back(std::make_unique<ProxnlpHs71>(wall));
+  contestants.push_back(std::make_unique<ProxnlpHs71>(wall, "proxnlp"));
 #ifdef PROXNLP_HAVE_IPOPT
   contestants.push_back(std::make_unique<IpoptHs71>(wall));
 #endif
-  contestants.push_back(std::make_unique<ProxnlpQp>(&qp, wall));
+  contestants.push_back(std::make_unique<ProxnlpQp>(&qp, wall, "proxnlp"));
 #ifdef PROXNLP_HAVE_IPOPT
   contestants.push_back(std::make_unique<IpoptQp>(&qp, wall));
 #endif
@@ -272,6 +272,16 @@ std::vector<SmallProblemResult> RunSmallProblems(
   }
   std::vector<SmallProblemResult> results;
   for (auto& contestant : contestants) results.push_back(contestant->Finish());
+  // proxnlp once more, each problem in a loop of its own, as a control loop
+  // runs it: the round-robin above puts IPOPT's solve, which touches far
+  // more memory, between two of proxnlp's.
+  std::vector<std::unique_ptr<Contestant>> alone;
+  alone.push_back(std::make_unique<ProxnlpHs71>(wall, "proxnlp, alone"));
+  alone.push_back(std::make_unique<ProxnlpQp>(&qp, wall, "proxnlp, alone"));
+  for (auto& contestant : alone) {
+    for (int r = 0; r < options.repetitions; ++r) contestant->SolveAndRecord();
+    results.push_back(contestant->Finish());
+  }
   return results;
 }
 
