@@ -170,6 +170,15 @@ bool CholmodCholesky::SolveInPlace(Eigen::VectorXd* b) {
   }
   const double* y = static_cast<const double*>(solution_->x);
   for (int k = 0; k < n; ++k) (*b)[permutation_[k]] = y[k];
+  // The simplicial solve asks for a workspace of 4 right-hand sides and
+  // then marks it as holding the one it used; the next call, seeing that
+  // shape, would free and allocate it again. Its storage still holds 4
+  // (nzmax), so the shape it was allocated with is restored.
+  if (!supernodal_ && work_y_ != nullptr && work_y_->nrow < 4 &&
+      work_y_->nzmax >= 4 * work_y_->ncol) {
+    work_y_->nrow = 4;
+    work_y_->d = 4;
+  }
   return true;
 }
 

@@ -169,13 +169,23 @@ TEST_F(PerIterationAllocationTest, TheCounterSeesAnAllocatingCallback) {
   EXPECT_GE(allocations, counted_iterations_);
 }
 
+// The solvers whose iterations allocate nothing: the dense one (AUTO's
+// choice for small problems) and the condensed sparse Cholesky (AUTO's for
+// larger ones) while it does not fall back to the full system. That
+// fallback is SPARSE_LDLT, Eigen's SimplicialLDLT, which copies the matrix
+// at every factorisation.
+const LinearSolverType kAllocationFreeSolvers[] = {
+    LinearSolverType::DENSE_LDLT, LinearSolverType::SPARSE_CHOLESKY};
+
 // HS71 with its bounds as hard parameter bounds (the binding-set
 // re-solves) and as a box constraint block (active-set rounds by GMRES),
-// cold and then re-solved warm, with the dense solver (AUTO's choice for
-// small problems).
+// cold and then re-solved warm. With hard bounds the condensed system of
+// HS71 is too inaccurate at the end and SPARSE_CHOLESKY goes to its
+// SPARSE_LDLT fallback, so that case is the dense solver's only.
 TEST_F(PerIterationAllocationTest, Hs71AllocatesNothingAfterTheFirstIteration) {
   for (const bool bounds_as_block : {false, true}) {
-    for (const LinearSolverType type : {LinearSolverType::DENSE_LDLT}) {
+    for (const LinearSolverType type : kAllocationFreeSolvers) {
+      if (!bounds_as_block && type != LinearSolverType::DENSE_LDLT) continue;
       SCOPED_TRACE(std::string(bounds_as_block ? "box block, " : "bounds, ") +
                    ToString(type));
       testing::Hs71 hs71(testing::kHs71Start, bounds_as_block);
@@ -202,10 +212,7 @@ TEST_F(PerIterationAllocationTest, Hs71AllocatesNothingAfterTheFirstIteration) {
 }
 
 // A least-squares chain (Ceres residual blocks with a Huber loss) with an
-// equality and bounds: residual blocks, a loss, several blocks. The sparse
-// solvers still allocate inside their libraries (Eigen's SimplicialLDLT
-// copies the matrix on each factorisation, CHOLMOD's solve reallocates its
-// workspace), so the guarantee is the dense solver's.
+// equality and bounds: residual blocks, a loss, several blocks.
 struct Step {
   template <typename T>
   bool operator()(const T* a, const T* b, T* r) const {
@@ -225,7 +232,7 @@ struct Anchor {
 
 TEST_F(PerIterationAllocationTest, AChainWithALossAllocatesNothing) {
   constexpr int kNumPoints = 12;
-  for (const LinearSolverType type : {LinearSolverType::DENSE_LDLT}) {
+  for (const LinearSolverType type : kAllocationFreeSolvers) {
     SCOPED_TRACE(ToString(type));
     std::vector<std::vector<double>> points(kNumPoints,
                                             std::vector<double>{0.0, 0.0});
