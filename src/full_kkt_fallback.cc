@@ -100,6 +100,10 @@ class FullKktFallbackSolver final : public KktSolver {
     last_solve_ = LastSolve::kNone;
   }
 
+  Elimination elimination() const override {
+    return condensed_->elimination();
+  }
+
   double last_factorization_regularization() const override {
     return last_solve_ == LastSolve::kFull
                ? full_->last_factorization_regularization()

@@ -163,6 +163,14 @@ class KktSolver {
     return previous_regularization_;
   }
 
+  // What a Schur-complement solver eliminates (SPARSE_SCHUR): the blocks of
+  // the elimination group and their columns; 0 and 0 for the others.
+  struct Elimination {
+    int num_blocks = 0;
+    int num_columns = 0;
+  };
+  virtual Elimination elimination() const { return {}; }
+
   // A new solve starts: what one Solve call carries to the next (the δ
   // memory, the last factorisation, fallbacks chosen) is forgotten, while
   // the pattern and the symbolic analysis are kept. A solver reused this

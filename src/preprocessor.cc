@@ -265,6 +265,9 @@ bool Preprocess(const Solver::Options& options, Problem* problem,
     return false;
   }
   summary->structure_reused = out->structure_reused;
+  const KktSolver::Elimination elimination = kept->kkt_solver->elimination();
+  summary->num_eliminated_blocks = elimination.num_blocks;
+  summary->num_eliminated_parameters = elimination.num_columns;
   out->structure = kept.get();
   const Program& kept_program = kept->program;
   Evaluator& evaluator = *kept->evaluator;

@@ -67,6 +67,10 @@ class SchurSystemSolver final : public KktSolverBase {
   // CHOLMOD's symbolic analysis of it; false (with `error`) when that fails.
   bool Initialize(std::string* error);
 
+  Elimination elimination() const override {
+    return {static_cast<int>(eliminated_.size()), num_eliminated_columns_};
+  }
+
  private:
   // A block of the elimination group.
   struct EliminatedBlock {
@@ -258,6 +262,8 @@ class SchurSystemSolver final : public KktSolverBase {
   std::vector<double> store_;
   int reduced_begin_ = 0;
   std::vector<EliminatedBlock> eliminated_;
+  // Columns of the eliminated blocks.
+  int num_eliminated_columns_ = 0;
   std::vector<Neighbor> neighbors_;
   std::vector<int> pair_offsets_;
   // Cholesky factors of the eliminated diagonal blocks, laid out as they
@@ -322,6 +328,7 @@ bool SchurSystemSolver::Initialize(std::string* error) {
     offset += block.size * block.size;
     eliminated_index[b] = static_cast<int>(eliminated_.size());
     eliminated_.push_back(block);
+    num_eliminated_columns_ += block.size;
   }
   const int factors_size = offset;
   for (EliminatedBlock& block : eliminated_) {

@@ -136,6 +136,10 @@ std::string Solver::Summary::FullReport() const {
   Row(&report, "", "Given", "Used");
   Row(&report, "Linear solver", ToString(linear_solver_type_given),
       ToString(linear_solver_type_used));
+  if (linear_solver_type_used == LinearSolverType::SPARSE_SCHUR) {
+    Row(&report, "  Eliminated blocks", Int(num_eliminated_blocks));
+    Row(&report, "  Eliminated parameters", Int(num_eliminated_parameters));
+  }
   Row(&report, "Threads", Int(num_threads_given), Int(num_threads_used));
   if (num_threads_used >= 0) {
     Row(&report, "Structure",

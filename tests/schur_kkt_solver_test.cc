@@ -193,6 +193,25 @@ TEST(SchurKktSolver, EveryPointIsEliminatedAndAConstraintOnOneKeepsItSo) {
   ExpectSameStepAsDenseLdlt(p);
 }
 
+TEST(SchurKktSolver, ReportsTheBlocksAndColumnsItEliminates) {
+  std::vector<int> points;
+  const BundleShape shape;
+  const KktProblem p = MakeBundleProblem(shape, 11, &points);
+  KktSolverOptions options;
+  options.type = LinearSolverType::SPARSE_SCHUR;
+  std::string error;
+  auto schur = KktSolver::Create(options, p.hessian, p.jacobian, &error);
+  ASSERT_NE(schur, nullptr) << error;
+  const KktSolver::Elimination elimination = schur->elimination();
+  EXPECT_EQ(elimination.num_blocks, shape.num_points);
+  EXPECT_EQ(elimination.num_columns, 3 * shape.num_points);
+  options.type = LinearSolverType::SPARSE_CHOLESKY;
+  auto cholesky = KktSolver::Create(options, p.hessian, p.jacobian, &error);
+  ASSERT_NE(cholesky, nullptr) << error;
+  EXPECT_EQ(cholesky->elimination().num_blocks, 0);
+  EXPECT_EQ(cholesky->elimination().num_columns, 0);
+}
+
 TEST(SchurKktSolver, AConstraintOnTwoPointsTakesOneOutOfTheGroup) {
   std::vector<int> points;
   BundleShape shape;

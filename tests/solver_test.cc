@@ -1395,5 +1395,73 @@ TEST(SolverTest, ContradictoryInequalitiesAreInfeasible) {
   EXPECT_THAT(summary.message, HasSubstr("not feasible"));
 }
 
+
+// A point seen by a camera (both translations only: r = p − c − offset),
+// the shape of bundle adjustment for the Schur solver.
+struct Sighting {
+  template <typename T>
+  bool operator()(const T* camera, const T* point, T* r) const {
+    for (int i = 0; i < 3; ++i) r[i] = point[i] - camera[i] - T(offset[i]);
+    return true;
+  }
+  double offset[3];
+};
+
+struct CameraDistance {
+  template <typename T>
+  bool operator()(const T* a, const T* b, T* c) const {
+    c[0] = (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+           (a[2] - b[2]) * (a[2] - b[2]) - T(4.0);
+    return true;
+  }
+};
+
+TEST(SolverTest, SparseSchurReportsItsEliminationGroup) {
+  constexpr int kNumCameras = 3;
+  constexpr int kNumPoints = 20;
+  std::vector<std::vector<double>> cameras(kNumCameras,
+                                           std::vector<double>(3, 0.0));
+  std::vector<std::vector<double>> points(kNumPoints,
+                                          std::vector<double>(3, 0.0));
+  ceres::Problem ceres_problem;
+  for (int p = 0; p < kNumPoints; ++p) {
+    for (int c = 0; c < kNumCameras; ++c) {
+      auto* sighting = new Sighting{{0.1 * p, 0.2 * c, 0.05 * (p + c)}};
+      ceres_problem.AddResidualBlock(
+          new ceres::AutoDiffCostFunction<Sighting, 3, 3, 3>(sighting),
+          nullptr, cameras[c].data(), points[p].data());
+    }
+  }
+  ceres_problem.SetParameterBlockConstant(cameras[0].data());
+  Problem problem(&ceres_problem);
+  problem.AddEqualityConstraintBlock(
+      new AutoDiffFunction<CameraDistance, 1, 3, 3>(new CameraDistance),
+      {cameras[1].data(), cameras[2].data()});
+  for (const LinearSolverType type :
+       {LinearSolverType::SPARSE_SCHUR, LinearSolverType::SPARSE_CHOLESKY}) {
+    SCOPED_TRACE(ToString(type));
+    Solver::Options options;
+    options.linear_solver_type = type;
+    Solver::Summary summary;
+    Solve(options, &problem, &summary);
+    ASSERT_EQ(summary.termination_type, TerminationType::CONVERGENCE)
+        << summary.message;
+    const bool schur = type == LinearSolverType::SPARSE_SCHUR;
+    // The points are the group; the cameras share them and the constraint.
+    EXPECT_EQ(summary.num_eliminated_blocks, schur ? kNumPoints : 0);
+    EXPECT_EQ(summary.num_eliminated_parameters, schur ? 3 * kNumPoints : 0);
+    EXPECT_EQ(summary.FullReport().find("Eliminated blocks") !=
+                  std::string::npos,
+              schur);
+    const double d2 = (cameras[1][0] - cameras[2][0]) *
+                          (cameras[1][0] - cameras[2][0]) +
+                      (cameras[1][1] - cameras[2][1]) *
+                          (cameras[1][1] - cameras[2][1]) +
+                      (cameras[1][2] - cameras[2][2]) *
+                          (cameras[1][2] - cameras[2][2]);
+    EXPECT_NEAR(d2, 4.0, 1e-6);
+  }
+}
+
 }  // namespace
 }  // namespace proxnlp

@@ -379,6 +379,12 @@ struct Solver {
     LinearSolverType linear_solver_type_given = LinearSolverType::AUTO;
     /// The linear solver used (AUTO resolved).
     LinearSolverType linear_solver_type_used = LinearSolverType::AUTO;
+    /// SPARSE_SCHUR: the blocks of the elimination group (Ceres's e-blocks,
+    /// e.g. the points of bundle adjustment), eliminated by their
+    /// block-diagonal inverses before the reduced system is factored, and
+    /// their parameters (tangent size). 0 with the other linear solvers.
+    int num_eliminated_blocks = 0;
+    int num_eliminated_parameters = 0;
     /// Options::num_threads as given.
     int num_threads_given = -1;
     /// The number of threads used.
