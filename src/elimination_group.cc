@@ -77,7 +77,8 @@ BlockGraph BlockGraphOfProgram(const Program& program) {
 
 BlockGraph BlockGraphOfPattern(int n, const std::vector<int>& column_starts,
                                const std::vector<int>& rows,
-                               std::vector<int>* block_starts) {
+                               std::vector<int>* block_starts,
+                               const std::vector<bool>* split) {
   // Each column's neighbours in the symmetric matrix, itself included.
   std::vector<int> counts(n, 0);
   for (int j = 0; j < n; ++j) {
@@ -109,7 +110,8 @@ BlockGraph BlockGraphOfPattern(int n, const std::vector<int>& column_starts,
   block_starts->clear();
   std::vector<int> block_of(n);
   for (int j = 0; j < n; ++j) {
-    if (j == 0 || !same_neighbors(j - 1, j)) {
+    if (j == 0 || !same_neighbors(j - 1, j) ||
+        (split != nullptr && (*split)[j - 1] != (*split)[j])) {
       block_starts->push_back(j);
     }
     block_of[j] = static_cast<int>(block_starts->size()) - 1;

@@ -38,10 +38,13 @@ BlockGraph BlockGraphOfProgram(const Program& program);
 // lower triangle (sorted rows, diagonal included): each block is a maximal
 // run of consecutive columns with the same neighbours (themselves
 // included), which is what a parameter block's columns of S look like.
-// `block_starts` receives the first column of each block, then n.
+// `block_starts` receives the first column of each block, then n. With
+// `split`, a block also ends where split[j − 1] != split[j] (a user's
+// elimination group, which a run of equal neighbourhoods may straddle).
 BlockGraph BlockGraphOfPattern(int n, const std::vector<int>& column_starts,
                                const std::vector<int>& rows,
-                               std::vector<int>* block_starts);
+                               std::vector<int>* block_starts,
+                               const std::vector<bool>* split = nullptr);
 
 // The tangent size of the group FindEliminationGroup finds on `program`.
 int EliminableTangentSize(const Program& program);

@@ -52,6 +52,10 @@ struct KktSolverOptions {
   // above this × (1 + ‖rhs‖∞) is discarded and the step solved by LDLᵀ of
   // the full system.
   double condensed_acceptance_relative_tolerance = 1e-10;
+  // SPARSE_SCHUR: the columns to eliminate, one entry per primal unknown
+  // (from Solver::Options::linear_solver_ordering); empty: the solver finds
+  // its elimination group from the pattern.
+  std::vector<bool> eliminated_columns;
 };
 
 // The values of δ the inertia correction tries, in order, as IPOPT's:

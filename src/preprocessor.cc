@@ -5,6 +5,7 @@
 #include "bound_projection.h"
 #include "constraint_projector.h"
 #include "elimination_group.h"
+#include "linear_solver_ordering.h"
 #include "finite_difference_hessian.h"
 #include "hard_bounds.h"
 #include "problem_impl.h"
@@ -215,6 +216,10 @@ LinearSolverType ResolveLinearSolverType(const Solver::Options& options,
   // blocks are all eliminable has no reduced system to speak of and keeps
   // the plain Cholesky.
   constexpr double kMinSchurEliminatedFraction = 0.8;
+  // A user's ordering asks for the Schur solve.
+  if (options.linear_solver_ordering != nullptr) {
+    return LinearSolverType::SPARSE_SCHUR;
+  }
   const int eliminable = EliminableTangentSize(program);
   return eliminable < program.num_tangent &&
                  eliminable >= kMinSchurEliminatedFraction * program.num_tangent
@@ -254,8 +259,16 @@ bool Preprocess(const Solver::Options& options, Problem* problem,
   evaluator_options.num_threads = options.num_threads;
   evaluator_options.dense_hessian =
       options.hessian_approximation == HessianApproximation::BFGS;
-  const KktSolverOptions kkt_options =
+  KktSolverOptions kkt_options =
       TranslateKktSolverOptions(options, out->linear_solver_type);
+  if (out->linear_solver_type == LinearSolverType::SPARSE_SCHUR &&
+      options.linear_solver_ordering != nullptr &&
+      !EliminatedColumnsOfOrdering(*options.linear_solver_ordering, program,
+                                   &kkt_options.eliminated_columns,
+                                   &reason)) {
+    *error = "Invalid options: " + reason;
+    return false;
+  }
   std::unique_ptr<SolveStructure>& kept =
       ProblemAccess::Impl(*problem).solve_structure();
   out->structure_reused = KeepOrBuildStructure(

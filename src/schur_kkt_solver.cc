@@ -289,10 +289,37 @@ bool SchurSystemSolver::Initialize(std::string* error) {
   const std::vector<int>& column_starts = pattern_.column_starts();
   const std::vector<int>& rows = pattern_.rows();
   std::vector<int> block_starts;
+  const std::vector<bool>& given = options().eliminated_columns;
+  if (!given.empty() && static_cast<int>(given.size()) != num_columns) {
+    *error = "KktSolver: the eliminated columns do not match the system.";
+    return false;
+  }
   const BlockGraph graph =
-      BlockGraphOfPattern(num_columns, column_starts, rows, &block_starts);
-  const std::vector<bool> eliminated = FindEliminationGroup(graph);
+      BlockGraphOfPattern(num_columns, column_starts, rows, &block_starts,
+                          given.empty() ? nullptr : &given);
   const int num_blocks = static_cast<int>(graph.block_sizes.size());
+  std::vector<bool> eliminated;
+  if (given.empty()) {
+    eliminated = FindEliminationGroup(graph);
+  } else {
+    // The user's group; it must be independent in S's graph, which the
+    // preprocessor checked on the function blocks.
+    eliminated.resize(num_blocks);
+    for (int b = 0; b < num_blocks; ++b) {
+      eliminated[b] = given[block_starts[b]];
+    }
+    for (int b = 0; b < num_blocks; ++b) {
+      if (!eliminated[b]) continue;
+      for (int neighbor : graph.neighbors[b]) {
+        if (eliminated[neighbor]) {
+          *error =
+              "KktSolver: two blocks of the given elimination group are "
+              "coupled in the condensed matrix.";
+          return false;
+        }
+      }
+    }
+  }
 
   std::vector<int> block_of_column(num_columns);
   for (int b = 0; b < num_blocks; ++b) {

@@ -111,7 +111,8 @@ bool SameKktSolverOptions(const KktSolverOptions& a,
          a.max_num_refinement_steps == b.max_num_refinement_steps &&
          a.refinement_relative_tolerance == b.refinement_relative_tolerance &&
          a.condensed_acceptance_relative_tolerance ==
-             b.condensed_acceptance_relative_tolerance;
+             b.condensed_acceptance_relative_tolerance &&
+         a.eliminated_columns == b.eliminated_columns;
 }
 
 }  // namespace proxnlp::internal

@@ -4,8 +4,11 @@
 #ifndef PROXNLP_SOLVER_H_
 #define PROXNLP_SOLVER_H_
 
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "ceres/ordered_groups.h"
 
 #include "proxnlp/iteration_callback.h"
 #include "proxnlp/problem.h"
@@ -199,6 +202,18 @@ struct Solver {
     HessianApproximation hessian_approximation = HessianApproximation::EXACT;
     /// Linear solver for the Newton (KKT) system.
     LinearSolverType linear_solver_type = LinearSolverType::AUTO;
+    /// SPARSE_SCHUR: which parameter blocks to eliminate, as Ceres's
+    /// Solver::Options::linear_solver_ordering. The blocks of the
+    /// lowest-numbered group are eliminated by their block-diagonal
+    /// inverses; they must not share a residual block, constraint block or
+    /// objective term with one another (Solve fails naming the two blocks
+    /// and the one they share). Every other parameter block, named in a
+    /// later group or not, is in the reduced system. A block named here
+    /// must be a parameter block of the problem; constant ones are skipped.
+    /// Null (the default): the group is found automatically. Under AUTO a
+    /// given ordering selects SPARSE_SCHUR unless the KKT system is small
+    /// enough for DENSE_LDLT; the other linear solvers ignore it.
+    std::shared_ptr<ceres::ParameterBlockOrdering> linear_solver_ordering;
     /// Threads used to evaluate residual, constraint and objective-term
     /// blocks. Results do not depend on it.
     int num_threads = 1;
@@ -381,9 +396,10 @@ struct Solver {
     LinearSolverType linear_solver_type_used = LinearSolverType::AUTO;
     /// SPARSE_SCHUR: the blocks of the elimination group (Ceres's e-blocks,
     /// e.g. the points of bundle adjustment), eliminated by their
-    /// block-diagonal inverses before the reduced system is factored, and
-    /// their parameters (tangent size). 0 with the other linear solvers.
+    /// block-diagonal inverses before the reduced system is factored. 0 with
+    /// the other linear solvers.
     int num_eliminated_blocks = 0;
+    /// SPARSE_SCHUR: the parameters (tangent size) of those blocks.
     int num_eliminated_parameters = 0;
     /// Options::num_threads as given.
     int num_threads_given = -1;
