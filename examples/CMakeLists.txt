@@ -11,7 +11,8 @@ foreach(example hello_constraint hs071)
 endforeach()
 
 foreach(example pose_graph_sphere se2_barycenter double_pendulum ur10_reach
-                humanoid_pose quadruped_contact mpc_unicycle)
+                humanoid_pose quadruped_contact mpc_unicycle
+                bundle_adjustment_rig)
   add_executable(${example} ${example}.cc)
   target_link_libraries(${example} PRIVATE proxnlp gflags)
 endforeach()
@@ -52,3 +53,9 @@ add_test(NAME example_quadruped_contact_slippery
 # The unicycle MPC: 100 warm-started re-solves in closed loop, checked
 # (docs/example_mpc_unicycle.md).
 add_test(NAME example_mpc_unicycle COMMAND mpc_unicycle --quiet)
+
+# The stereo-rig bundle adjustment on a short sequence (12 frames, 400
+# points; the page uses 20 frames and 800 points), checked against
+# its ground truth (docs/example_bundle_adjustment_rig.md).
+add_test(NAME example_bundle_adjustment_rig
+  COMMAND bundle_adjustment_rig --num_frames=12 --num_points=400)
