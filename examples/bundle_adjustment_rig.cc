@@ -37,7 +37,8 @@
 //
 // The exit code is nonzero when a solve fails, when the rig-constrained
 // solution violates the rig by more than 1e-8, when it disagrees with the
-// reparametrised solve, or when it is not closer to the truth than the
+// reparametrised solve by more than 1e-5 m, or (unless
+// --noexpect_improvement) when it is not closer to the truth than the
 // unconstrained one in trajectory and scale. With --plot_dir it writes its
 // data there and draws bundle_adjustment_rig.png (gnuplot).
 //
@@ -64,6 +65,14 @@ DEFINE_int32(num_frames, 20, "Frames of the sequence (stereo pairs).");
 DEFINE_int32(num_points, 800, "Points of the scene.");
 DEFINE_int32(max_num_iterations, 200,
              "Iteration limit of the rig-constrained solve.");
+DEFINE_double(primal_tolerance, 1e-9,
+              "Primal tolerance of the rig-constrained solve (rad, m).");
+DEFINE_double(objective_scaling_max_gradient,
+              proxnlp::Solver::Options().expert.objective_scaling_max_gradient,
+              "Solver::Options::Expert::objective_scaling_max_gradient of the "
+              "rig-constrained solve (0, the default, is off; 100 takes a "
+              "third of the iterations here, see "
+              "docs/example_bundle_adjustment_rig.md).");
 DEFINE_int32(seed, 7, "Seed of the scene, its noise and the start.");
 DEFINE_double(baseline, 0.2, "Distance between the rig's cameras (m).");
 DEFINE_double(pixel_noise, 1.0, "Standard deviation of the pixel noise.");
@@ -76,6 +85,11 @@ DEFINE_double(max_depth, 12.0,
 DEFINE_double(start_noise, 0.01,
               "Perturbation of the start: rotations (rad); camera and point "
               "positions get 5 times this (m).");
+DEFINE_bool(expect_improvement, true,
+            "Fail unless the rig-constrained solution is closer to the truth "
+            "than the unconstrained one, in trajectory RMS and scale. It is "
+            "at the default seed and most others, not at every one (the "
+            "noise decides; see docs/example_bundle_adjustment_rig.md).");
 DEFINE_bool(progress, false, "Print the solvers' iterations.");
 DEFINE_string(plot_dir, "",
               "If set, write the data tables and bundle_adjustment_rig.png "
@@ -505,8 +519,7 @@ bool WritePlot(const std::string& dir, const Scene& truth,
     }
     for (int s = 0; s < 2; ++s) {
       row.push_back(position_errors[s][k]);
-      // A violation of exactly 0 has no logarithm: floor it for the plot.
-      row.push_back(std::max(rig_violations[s][k], 1e-16));
+      row.push_back(rig_violations[s][k]);
     }
     frames.push_back(row);
   }
@@ -529,7 +542,7 @@ bool WritePlot(const std::string& dir, const Scene& truth,
       "set output 'bundle_adjustment_rig.png'\n"
       "set multiplot layout 1,3\n"
       "set grid\n"
-      "set key top left\n"
+      "set key top left opaque box\n"
       "set title 'seen from above'\n"
       "set xlabel 'x (m)'\n"
       "set ylabel 'z (m)'\n"
@@ -541,20 +554,23 @@ bool WritePlot(const std::string& dir, const Scene& truth,
       "'' u 4:5 w lp pt 6 ps 0.6 lc rgb 'red' t 'unconstrained', "
       "'' u 6:7 w lp pt 7 ps 0.4 lc rgb 'blue' t 'rig-constrained'\n"
       "set size noratio\n"
+      "unset key\n"
+      "set key noopaque nobox\n"
       "set title 'left camera centre error'\n"
       "set xlabel 'frame'\n"
       "set ylabel 'distance to the true centre (m)'\n"
+      "set key top left\n"
       "plot 'bundle_adjustment_rig_frames.dat' u 1:8 w lp pt 6 lc rgb 'red' "
       "t 'unconstrained', '' u 1:10 w lp pt 7 lc rgb 'blue' "
       "t 'rig-constrained'\n"
-      "set title 'rig violation'\n"
+      "set title 'rig violation (frame 0 is constant, exact)'\n"
       "set ylabel 'largest rig constraint output (rad, m)'\n"
       "set logscale y\n"
       "set format y '10^{%L}'\n"
       "set key center right\n"
-      "plot 'bundle_adjustment_rig_frames.dat' u 1:9 w lp pt 6 "
-      "lc rgb 'red' t 'unconstrained', '' u 1:11 w lp pt 7 lc rgb 'blue' "
-      "t 'rig-constrained'\n"
+      "plot 'bundle_adjustment_rig_frames.dat' every ::1 u 1:9 w lp pt 6 "
+      "lc rgb 'red' t 'unconstrained', '' every ::1 u 1:11 w lp pt 7 "
+      "lc rgb 'blue' t 'rig-constrained'\n"
       "unset multiplot\n";
   return proxnlp::examples::RunGnuplot(dir, "bundle_adjustment_rig", script);
 }
@@ -626,7 +642,9 @@ int main(int argc, char** argv) {
   }
   proxnlp::Solver::Options options;
   options.max_num_iterations = FLAGS_max_num_iterations;
-  options.primal_tolerance = 1e-9;
+  options.primal_tolerance = FLAGS_primal_tolerance;
+  options.expert.objective_scaling_max_gradient =
+      FLAGS_objective_scaling_max_gradient;
   // Gradients here are in pixels² per unit: 1e-6 would ask for more than
   // rounding gives on thousands of residuals.
   options.dual_tolerance = 1e-4;
@@ -636,7 +654,10 @@ int main(int argc, char** argv) {
   proxnlp::Solve(options, &problem, &summary);
   const double constrained_seconds = Seconds(begin);
   // [constrained]
-  std::printf("%s\n\n", summary.BriefReport().c_str());
+  std::printf("%s\n%s, %d outer iterations, final mu %.1e\n\n",
+              summary.BriefReport().c_str(),
+              proxnlp::ToString(summary.linear_solver_type_used),
+              summary.num_outer_iterations, summary.final_mu);
   if (summary.termination_type != proxnlp::TerminationType::CONVERGENCE) {
     std::printf("FAILED: rig-constrained proxnlp::Solve: %s\n",
                 summary.message.c_str());
@@ -716,9 +737,10 @@ int main(int argc, char** argv) {
     std::printf("FAILED: solves 2 and 3 differ by %.2e m\n", difference);
     ok = false;
   }
-  if (!(e_constrained.trajectory_rms < e_unconstrained.trajectory_rms) ||
-      !(std::abs(e_constrained.scale_error) <
-        std::abs(e_unconstrained.scale_error))) {
+  if (FLAGS_expect_improvement &&
+      (!(e_constrained.trajectory_rms < e_unconstrained.trajectory_rms) ||
+       !(std::abs(e_constrained.scale_error) <
+         std::abs(e_unconstrained.scale_error)))) {
     std::printf("FAILED: the rig did not bring the trajectory and its scale "
                 "closer to the truth\n");
     ok = false;
