@@ -8,7 +8,10 @@
 // w, x, y, z, on ceres::QuaternionManifold) and a translation block, both
 // world-to-camera. The observations carry Gaussian pixel noise and a share of
 // outliers; every reprojection residual is a ceres::AutoDiffCostFunction
-// with a ceres::HuberLoss.
+// with a ceres::HuberLoss. Points lie off the line of travel, on tracks of
+// 4 observations or more over 3 frames or more, with at most one outlier
+// each: what a front end would hand over, and what keeps every point's
+// Huber cost lowest near the point rather than at infinity.
 //
 // The gauge (7 degrees of freedom: pose and scale) is fixed as a Ceres user
 // with a calibrated rig fixes it: both cameras of the first frame are
@@ -77,7 +80,8 @@ DEFINE_int32(seed, 7, "Seed of the scene, its noise and the start.");
 DEFINE_double(baseline, 0.2, "Distance between the rig's cameras (m).");
 DEFINE_double(pixel_noise, 1.0, "Standard deviation of the pixel noise.");
 DEFINE_double(outlier_ratio, 0.05,
-              "Share of the observations moved by 10 to 50 pixels instead.");
+              "Chance that an observation is moved by 10 to 50 pixels "
+              "instead of the pixel noise (at most one per point).");
 DEFINE_double(huber_scale, 2.0, "Scale of the Huber loss (pixels).");
 DEFINE_double(max_depth, 12.0,
               "Farthest a camera sees (m): a shorter view keeps the points "
@@ -191,6 +195,7 @@ struct Reprojection {
   const Rig* rig;
 };
 
+// [rig_constraint]
 // The rig constraint of one frame, on (q_l, t_l, q_r, t_r): 6 outputs in
 // radians and metres, all zero exactly when the right camera is the rig
 // transform of the left one.
@@ -220,12 +225,14 @@ struct RigConstraint {
     Centre(q_r, t_r, c_r);
     for (int k = 0; k < 3; ++k) d[k] = c_r[k] - c_l[k];
     ceres::UnitQuaternionRotatePoint(q_l, d, d_in_left);
-    for (int k = 0; k < 3; ++k) c[3 + k] = d_in_left[k] - right_centre_in_left[k];
+    for (int k = 0; k < 3; ++k)
+      c[3 + k] = d_in_left[k] - right_centre_in_left[k];
     return true;
   }
   double rig_q_inverse[4];
   double right_centre_in_left[3];
 };
+// [rig_constraint]
 
 // The same arithmetic on every platform for a seed (the standard
 // distributions are implementation-defined).
@@ -277,8 +284,7 @@ Scene GenerateScene(const Rig& rig, Random* random) {
     const double yaw = std::atan2(0.24 * std::cos(0.08 * k), kStep);
     const double camera_to_world[3] = {random->Uniform(-0.02, 0.02), yaw,
                                        random->Uniform(-0.02, 0.02)};
-    const double world_to_camera[3] = {-camera_to_world[0],
-                                       -camera_to_world[1],
+    const double world_to_camera[3] = {-camera_to_world[0], -camera_to_world[1],
                                        -camera_to_world[2]};
     Pose left;
     ceres::AngleAxisToQuaternion(world_to_camera, left.q);
@@ -447,9 +453,9 @@ Errors Compare(const Rig& rig, const Scene& truth, const Scene& scene,
     double dq[4];
     ceres::QuaternionProduct(left.q, q_true_inverse, dq);
     const double angle =
-        2.0 * std::atan2(std::sqrt(dq[1] * dq[1] + dq[2] * dq[2] +
-                                   dq[3] * dq[3]),
-                         std::abs(dq[0]));
+        2.0 *
+        std::atan2(std::sqrt(dq[1] * dq[1] + dq[2] * dq[2] + dq[3] * dq[3]),
+                   std::abs(dq[0]));
     e.rotation_rms += angle * angle;
     double outputs[6];
     constraint(left.q, left.t, right.q, right.t, outputs);
@@ -484,8 +490,7 @@ void ApplyRig(const Rig& rig, Scene* scene) {
 }
 
 double Seconds(std::chrono::steady_clock::time_point since) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                       since)
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since)
       .count();
 }
 
@@ -577,10 +582,9 @@ bool WritePlot(const std::string& dir, const Scene& truth,
 
 void PrintRow(const char* name, const Errors& e, int iterations,
               double seconds) {
-  std::printf(
-      "%-26s %9.4f %9.4f %9.4f %+10.2e %9.1e %9.1e %5d %7.3f\n", name,
-      e.trajectory_rms, e.trajectory_max, e.rotation_rms, e.scale_error,
-      e.rig_violation, e.baseline_error, iterations, seconds);
+  std::printf("%-26s %9.4f %9.4f %9.4f %+10.2e %9.1e %9.1e %5d %7.3f\n", name,
+              e.trajectory_rms, e.trajectory_max, e.rotation_rms, e.scale_error,
+              e.rig_violation, e.baseline_error, iterations, seconds);
 }
 
 }  // namespace
@@ -670,7 +674,8 @@ int main(int argc, char** argv) {
   BuildObjective(&rig, &reparametrised, &reparametrised_problem);
   ceres::Solver::Summary reparametrised_summary;
   begin = std::chrono::steady_clock::now();
-  ceres::Solve(CeresOptions(), &reparametrised_problem, &reparametrised_summary);
+  ceres::Solve(CeresOptions(), &reparametrised_problem,
+               &reparametrised_summary);
   const double reparametrised_seconds = Seconds(begin);
   ApplyRig(rig, &reparametrised);
   if (!reparametrised_summary.IsSolutionUsable()) {
@@ -683,25 +688,23 @@ int main(int argc, char** argv) {
   std::vector<double> unused_errors, unused_violations;
   const Errors initial =
       Compare(rig, truth, start, &unused_errors, &unused_violations);
-  const Errors e_unconstrained = Compare(rig, truth, unconstrained,
-                                         &position_errors[0],
-                                         &rig_violations[0]);
-  const Errors e_constrained = Compare(rig, truth, constrained,
-                                       &position_errors[1], &rig_violations[1]);
+  const Errors e_unconstrained = Compare(
+      rig, truth, unconstrained, &position_errors[0], &rig_violations[0]);
+  const Errors e_constrained =
+      Compare(rig, truth, constrained, &position_errors[1], &rig_violations[1]);
   const Errors e_reparametrised = Compare(
       rig, truth, reparametrised, &position_errors[2], &rig_violations[2]);
-  std::printf(
-      "%-26s %9s %9s %9s %10s %9s %9s %5s %7s\n", "solve", "traj RMS",
-      "traj max", "rot RMS", "scale err", "rig viol", "baseline", "iters",
-      "time s");
-  std::printf("%-26s %9s %9s %9s %10s %9s %9s\n", "", "(m)", "(m)", "(deg)",
-              "", "(rad, m)", "err (m)");
+  std::printf("%-26s %9s %9s %9s %10s %9s %9s %5s %7s\n", "solve", "traj RMS",
+              "traj max", "rot RMS", "scale err", "rig viol", "baseline",
+              "iters", "time s");
+  std::printf("%-26s %9s %9s %9s %10s %9s %9s\n", "", "(m)", "(m)", "(deg)", "",
+              "(rad, m)", "err (m)");
   PrintRow("start", initial, 0, 0.0);
   PrintRow("1 unconstrained (Ceres)", e_unconstrained,
            static_cast<int>(ceres_summary.iterations.size()) - 1,
            unconstrained_seconds);
-  PrintRow("2 rig-constrained (proxnlp)", e_constrained,
-           summary.num_iterations, constrained_seconds);
+  PrintRow("2 rig-constrained (proxnlp)", e_constrained, summary.num_iterations,
+           constrained_seconds);
   PrintRow("3 rig in residuals (Ceres)", e_reparametrised,
            static_cast<int>(reparametrised_summary.iterations.size()) - 1,
            reparametrised_seconds);
@@ -728,9 +731,10 @@ int main(int argc, char** argv) {
 
   // [checks]
   if (!(e_constrained.rig_violation <= 1e-8)) {
-    std::printf("FAILED: the rig-constrained solution violates the rig by "
-                "%.2e\n",
-                e_constrained.rig_violation);
+    std::printf(
+        "FAILED: the rig-constrained solution violates the rig by "
+        "%.2e\n",
+        e_constrained.rig_violation);
     ok = false;
   }
   if (!(difference <= 1e-5)) {
@@ -741,8 +745,9 @@ int main(int argc, char** argv) {
       (!(e_constrained.trajectory_rms < e_unconstrained.trajectory_rms) ||
        !(std::abs(e_constrained.scale_error) <
          std::abs(e_unconstrained.scale_error)))) {
-    std::printf("FAILED: the rig did not bring the trajectory and its scale "
-                "closer to the truth\n");
+    std::printf(
+        "FAILED: the rig did not bring the trajectory and its scale "
+        "closer to the truth\n");
     ok = false;
   }
   // [checks]
