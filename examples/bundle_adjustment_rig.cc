@@ -16,7 +16,7 @@
 // The gauge (7 degrees of freedom: pose and scale) is fixed as a Ceres user
 // with a calibrated rig fixes it: both cameras of the first frame are
 // constant at their true poses, so the first frame's baseline sets the
-// scale. Then three solves from the same perturbed start:
+// scale. Then four solves from the same perturbed start:
 //
 //   1. unconstrained: the ceres::Problem alone, by ceres::Solve (plain
 //      bundle adjustment, SPARSE_SCHUR): every camera is free, and the
@@ -30,7 +30,10 @@
 //   3. the check of 2: ceres::Solve on the rig written into the residuals
 //      (each right camera's residual reads the left camera's pose and applies
 //      the rig transform), which has the same minimiser as 2 when the
-//      constraints hold exactly. The two solutions must agree.
+//      constraints hold exactly. The two solutions must agree;
+//   4. baseline only: as 2, but each later frame's block knows only the
+//      distance between the two camera centres (one equality), which no
+//      simple reparametrisation of the right camera expresses.
 //
 // Each solution is compared with the ground truth: the trajectory error (RMS
 // and largest distance of the left camera centres to the true ones; no
@@ -39,11 +42,11 @@
 // against the true distance) and the largest rig violation.
 //
 // The exit code is nonzero when a solve fails, when the rig-constrained
-// solution violates the rig by more than 1e-8, when it disagrees with the
-// reparametrised solve by more than 1e-5 m, or (unless
-// --noexpect_improvement) when it is not closer to the truth than the
-// unconstrained one in trajectory and scale. With --plot_dir it writes its
-// data there and draws bundle_adjustment_rig.png (gnuplot).
+// solution violates the rig (or the baseline-constrained one its baseline)
+// by more than 1e-8, when solve 2 disagrees with solve 3 by more than
+// 1e-5 m, or (unless --noexpect_improvement) when solve 2 is not closer to
+// the truth than solve 1 in trajectory and scale. With --plot_dir it
+// writes its data there and draws bundle_adjustment_rig.png (gnuplot).
 //
 // Usage:
 //   bundle_adjustment_rig [--num_frames=20 --num_points=800 --seed=7]
@@ -199,8 +202,8 @@ struct Reprojection {
 // The rig constraint of one frame, on (q_l, t_l, q_r, t_r): 6 outputs in
 // radians and metres, all zero exactly when the right camera is the rig
 // transform of the left one.
-//   - Rotation: 2 vec(q_rig⁻¹ q_r q_l⁻¹), the rotation vector of the error to
-//     first order.
+//   - Rotation: 2 vec(q_rig⁻¹ q_r q_l⁻¹), the rotation vector of the error
+//     to first order.
 //   - Translation: the right camera's centre in the left camera's frame,
 //     R_l (c_r − c_l), minus the calibrated one, −R_rigᵀ t_rig. Unlike
 //     t_r − R_rel t_l, this does not grow with the distance to the world
@@ -233,6 +236,29 @@ struct RigConstraint {
   double right_centre_in_left[3];
 };
 // [rig_constraint]
+
+// The weaker constraint of solve 4, on the same blocks: only the distance
+// between the two centres is known, ‖c_r − c_l‖ − baseline (metres). A
+// reparametrisation of the right camera cannot say this simply (its centre
+// on a sphere around the left one, its rotation free); a constraint block
+// does.
+struct BaselineConstraint {
+  explicit BaselineConstraint(double baseline) : baseline(baseline) {}
+  template <typename T>
+  bool operator()(const T* q_l, const T* t_l, const T* q_r, const T* t_r,
+                  T* c) const {
+    using std::sqrt;
+    T c_l[3], c_r[3];
+    Centre(q_l, t_l, c_l);
+    Centre(q_r, t_r, c_r);
+    T squared(0.0);
+    for (int k = 0; k < 3; ++k)
+      squared += (c_r[k] - c_l[k]) * (c_r[k] - c_l[k]);
+    c[0] = sqrt(squared) - baseline;
+    return true;
+  }
+  double baseline;
+};
 
 // The same arithmetic on every platform for a seed (the standard
 // distributions are implementation-defined).
@@ -507,8 +533,53 @@ ceres::Solver::Options CeresOptions() {
   return options;
 }
 
-// Three panels: the path seen from above with the points, each solution's
-// left-centre error per frame, and its rig violation per frame.
+// Solves 2 and 4: the objective of `scene` and, for every frame but the
+// first, the rig (or with `baseline_only` its baseline) as an equality
+// block, by proxnlp::Solve.
+proxnlp::Solver::Summary SolveWithRig(const Rig& rig, bool baseline_only,
+                                      Scene* scene, double* seconds) {
+  // [constrained]
+  ceres::Problem objective;
+  BuildObjective(nullptr, scene, &objective);
+  proxnlp::Problem problem(&objective);
+  for (int k = 1; k < scene->num_frames(); ++k) {
+    Pose& left = scene->cameras[2 * k];
+    Pose& right = scene->cameras[2 * k + 1];
+    ceres::CostFunction* constraint =
+        baseline_only
+            ? static_cast<ceres::CostFunction*>(
+                  new proxnlp::AutoDiffFunction<BaselineConstraint, 1, 4, 3, 4,
+                                                3>(
+                      new BaselineConstraint(FLAGS_baseline)))
+            : new proxnlp::AutoDiffFunction<RigConstraint, 6, 4, 3, 4, 3>(
+                  new RigConstraint(rig));
+    problem.AddEqualityConstraintBlock(constraint,
+                                       {left.q, left.t, right.q, right.t});
+  }
+  proxnlp::Solver::Options options;
+  options.max_num_iterations = FLAGS_max_num_iterations;
+  options.primal_tolerance = FLAGS_primal_tolerance;
+  // Gradients here are in pixels² per unit: 1e-6 would ask for more than
+  // rounding gives on thousands of residuals.
+  options.dual_tolerance = 1e-4;
+  options.expert.objective_scaling_max_gradient =
+      FLAGS_objective_scaling_max_gradient;
+  options.minimizer_progress_to_stdout = FLAGS_progress;
+  proxnlp::Solver::Summary summary;
+  const auto begin = std::chrono::steady_clock::now();
+  proxnlp::Solve(options, &problem, &summary);
+  *seconds = Seconds(begin);
+  // [constrained]
+  std::printf(
+      "%s %s\n%s, %d outer iterations, final mu %.1e\n\n",
+      baseline_only ? "baseline only:" : "rig:", summary.BriefReport().c_str(),
+      proxnlp::ToString(summary.linear_solver_type_used),
+      summary.num_outer_iterations, summary.final_mu);
+  return summary;
+}
+
+// Three panels: the path seen from above with the points, the left-centre
+// error per frame of solves 1, 2 and 4, and their rig violation per frame.
 bool WritePlot(const std::string& dir, const Scene& truth,
                const std::vector<Scene>& solutions,
                const std::vector<std::vector<double>>& position_errors,
@@ -522,7 +593,8 @@ bool WritePlot(const std::string& dir, const Scene& truth,
       row.push_back(c[0]);
       row.push_back(c[2]);
     }
-    for (int s = 0; s < 2; ++s) {
+    // Solves 1, 2 and 4 (3 is 2's double).
+    for (int s : {0, 1, 3}) {
       row.push_back(position_errors[s][k]);
       row.push_back(rig_violations[s][k]);
     }
@@ -536,7 +608,7 @@ bool WritePlot(const std::string& dir, const Scene& truth,
           dir + "/bundle_adjustment_rig_frames.dat",
           "frame true_x true_z unconstrained_x unconstrained_z rig_x rig_z "
           "unconstrained_error unconstrained_violation rig_error "
-          "rig_violation",
+          "rig_violation baseline_error baseline_violation",
           frames) ||
       !proxnlp::examples::WriteTable(dir + "/bundle_adjustment_rig_points.dat",
                                      "x z (true points)", points)) {
@@ -567,7 +639,8 @@ bool WritePlot(const std::string& dir, const Scene& truth,
       "set key top left\n"
       "plot 'bundle_adjustment_rig_frames.dat' u 1:8 w lp pt 6 lc rgb 'red' "
       "t 'unconstrained', '' u 1:10 w lp pt 7 lc rgb 'blue' "
-      "t 'rig-constrained'\n"
+      "t 'rig-constrained', '' u 1:12 w lp pt 4 lc rgb 'dark-green' "
+      "t 'baseline only'\n"
       "set title 'rig violation (frame 0 is constant, exact)'\n"
       "set ylabel 'largest rig constraint output (rad, m)'\n"
       "set logscale y\n"
@@ -575,7 +648,8 @@ bool WritePlot(const std::string& dir, const Scene& truth,
       "set key center right\n"
       "plot 'bundle_adjustment_rig_frames.dat' every ::1 u 1:9 w lp pt 6 "
       "lc rgb 'red' t 'unconstrained', '' every ::1 u 1:11 w lp pt 7 "
-      "lc rgb 'blue' t 'rig-constrained'\n"
+      "lc rgb 'blue' t 'rig-constrained', '' every ::1 u 1:13 w lp pt 4 "
+      "lc rgb 'dark-green' t 'baseline only'\n"
       "unset multiplot\n";
   return proxnlp::examples::RunGnuplot(dir, "bundle_adjustment_rig", script);
 }
@@ -630,38 +704,11 @@ int main(int argc, char** argv) {
     ok = false;
   }
 
-  // [constrained]
   // 2. The same objective, and one 6-output rig equality per later frame.
   Scene constrained = start;
-  ceres::Problem objective;
-  BuildObjective(nullptr, &constrained, &objective);
-  proxnlp::Problem problem(&objective);
-  for (int k = 1; k < constrained.num_frames(); ++k) {
-    Pose& left = constrained.cameras[2 * k];
-    Pose& right = constrained.cameras[2 * k + 1];
-    problem.AddEqualityConstraintBlock(
-        new proxnlp::AutoDiffFunction<RigConstraint, 6, 4, 3, 4, 3>(
-            new RigConstraint(rig)),
-        {left.q, left.t, right.q, right.t});
-  }
-  proxnlp::Solver::Options options;
-  options.max_num_iterations = FLAGS_max_num_iterations;
-  options.primal_tolerance = FLAGS_primal_tolerance;
-  options.expert.objective_scaling_max_gradient =
-      FLAGS_objective_scaling_max_gradient;
-  // Gradients here are in pixels² per unit: 1e-6 would ask for more than
-  // rounding gives on thousands of residuals.
-  options.dual_tolerance = 1e-4;
-  options.minimizer_progress_to_stdout = FLAGS_progress;
-  proxnlp::Solver::Summary summary;
-  begin = std::chrono::steady_clock::now();
-  proxnlp::Solve(options, &problem, &summary);
-  const double constrained_seconds = Seconds(begin);
-  // [constrained]
-  std::printf("%s\n%s, %d outer iterations, final mu %.1e\n\n",
-              summary.BriefReport().c_str(),
-              proxnlp::ToString(summary.linear_solver_type_used),
-              summary.num_outer_iterations, summary.final_mu);
+  double constrained_seconds = 0.0;
+  const proxnlp::Solver::Summary summary = SolveWithRig(
+      rig, /*baseline_only=*/false, &constrained, &constrained_seconds);
   if (summary.termination_type != proxnlp::TerminationType::CONVERGENCE) {
     std::printf("FAILED: rig-constrained proxnlp::Solve: %s\n",
                 summary.message.c_str());
@@ -684,7 +731,19 @@ int main(int argc, char** argv) {
     ok = false;
   }
 
-  std::vector<std::vector<double>> position_errors(3), rig_violations(3);
+  // 4. Only the baseline of every later frame known.
+  Scene baseline_only = start;
+  double baseline_seconds = 0.0;
+  const proxnlp::Solver::Summary baseline_summary = SolveWithRig(
+      rig, /*baseline_only=*/true, &baseline_only, &baseline_seconds);
+  if (baseline_summary.termination_type !=
+      proxnlp::TerminationType::CONVERGENCE) {
+    std::printf("FAILED: baseline-constrained proxnlp::Solve: %s\n",
+                baseline_summary.message.c_str());
+    ok = false;
+  }
+
+  std::vector<std::vector<double>> position_errors(4), rig_violations(4);
   std::vector<double> unused_errors, unused_violations;
   const Errors initial =
       Compare(rig, truth, start, &unused_errors, &unused_violations);
@@ -694,6 +753,8 @@ int main(int argc, char** argv) {
       Compare(rig, truth, constrained, &position_errors[1], &rig_violations[1]);
   const Errors e_reparametrised = Compare(
       rig, truth, reparametrised, &position_errors[2], &rig_violations[2]);
+  const Errors e_baseline = Compare(rig, truth, baseline_only,
+                                    &position_errors[3], &rig_violations[3]);
   std::printf("%-26s %9s %9s %9s %10s %9s %9s %5s %7s\n", "solve", "traj RMS",
               "traj max", "rot RMS", "scale err", "rig viol", "baseline",
               "iters", "time s");
@@ -708,6 +769,8 @@ int main(int argc, char** argv) {
   PrintRow("3 rig in residuals (Ceres)", e_reparametrised,
            static_cast<int>(reparametrised_summary.iterations.size()) - 1,
            reparametrised_seconds);
+  PrintRow("4 baseline only (proxnlp)", e_baseline,
+           baseline_summary.num_iterations, baseline_seconds);
 
   // Solves 2 and 3 have the same minimiser: the largest difference of their
   // camera centres.
@@ -720,9 +783,11 @@ int main(int argc, char** argv) {
   }
   std::printf(
       "\ncosts: unconstrained %.6e, rig-constrained %.6e, rig in residuals "
-      "%.6e; solves 2 and 3 differ by %.1e m at most (camera centres)\n",
+      "%.6e, baseline only %.6e; solves 2 and 3 differ by %.1e m at most "
+      "(camera centres)\n",
       ceres_summary.final_cost, summary.final_cost,
-      reparametrised_summary.final_cost, difference);
+      reparametrised_summary.final_cost, baseline_summary.final_cost,
+      difference);
 
   if (!FLAGS_plot_dir.empty()) {
     WritePlot(FLAGS_plot_dir, truth, {unconstrained, constrained},
@@ -730,6 +795,13 @@ int main(int argc, char** argv) {
   }
 
   // [checks]
+  if (!(e_baseline.baseline_error <= 1e-8)) {
+    std::printf(
+        "FAILED: the baseline-constrained solution violates the "
+        "baseline by %.2e m\n",
+        e_baseline.baseline_error);
+    ok = false;
+  }
   if (!(e_constrained.rig_violation <= 1e-8)) {
     std::printf(
         "FAILED: the rig-constrained solution violates the rig by "
