@@ -458,7 +458,7 @@ Errors Compare(const Rig& rig, const Scene& truth, const Scene& scene,
   const RigConstraint constraint(rig);
   const double baseline = FLAGS_baseline;
   const int n = scene.num_frames();
-  double first[2][3], last[2][3];
+  double first[2][3] = {}, last[2][3] = {};
   position_errors->clear();
   rig_violations->clear();
   for (int k = 0; k < n; ++k) {
