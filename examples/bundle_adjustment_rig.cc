@@ -688,7 +688,6 @@ int main(int argc, char** argv) {
       FLAGS_pixel_noise, FLAGS_huber_scale);
   bool ok = true;
 
-  // [unconstrained]
   // 1. Plain bundle adjustment: every camera free but the first frame's.
   Scene unconstrained = start;
   ceres::Problem unconstrained_problem;
@@ -697,7 +696,6 @@ int main(int argc, char** argv) {
   auto begin = std::chrono::steady_clock::now();
   ceres::Solve(CeresOptions(), &unconstrained_problem, &ceres_summary);
   const double unconstrained_seconds = Seconds(begin);
-  // [unconstrained]
   if (!ceres_summary.IsSolutionUsable()) {
     std::printf("FAILED: unconstrained ceres::Solve: %s\n",
                 ceres_summary.message.c_str());
