@@ -4,7 +4,7 @@
 
 namespace proxnlp::internal {
 
-void RefineActiveSet(const NewtonStepOptions& options, const NewtonStep& newton,
+void RefineActiveSet(const NewtonStepOptions& options, NewtonStep* newton,
                      const MeritFunction& merit, const Subproblem& subproblem,
                      const Iterate& iterate, Eigen::VectorXd* dx,
                      Eigen::VectorXd* dlambda) {
@@ -16,10 +16,10 @@ void RefineActiveSet(const NewtonStepOptions& options, const NewtonStep& newton,
   const int max_rounds = options.max_num_active_set_iterations;
   if (max_rounds <= 0 || m == 0 || !projector.dense_blocks().empty()) return;
   const double mu = subproblem.mu;
-  const NewtonSystem& system = newton.system();
+  const NewtonSystem& system = newton->system();
   const Eigen::SparseMatrix<double>& jacobian =
       system.jacobian(merit.evaluator().jacobian());
-  KktSolver* kkt = newton.kkt();
+  KktSolver* kkt = newton->kkt();
 
   const Vector first_dx = *dx;
   const Vector first_dlambda = *dlambda;
@@ -46,12 +46,18 @@ void RefineActiveSet(const NewtonStepOptions& options, const NewtonStep& newton,
     // has factored, so GMRES preconditioned by that factor solves the round
     // in at most 2k + 1 products (exact arithmetic), with no new
     // factorisation (a refactorisation per round cost more than it saved
-    // on the pose graphs).
+    // on the pose graphs). When GMRES does not converge (the change is
+    // ill-conditioned against the factor: small μ, rows of very different
+    // scales), the round is factored anew: without, the step keeps the
+    // iterate's active set, runs through the rows it crosses, and the line
+    // search cuts it to a sliver (docs/algorithm.md, "Active-set rounds").
     Vector round_dx, round_dlambda;
     if (!kkt->SolveWithLastFactorization(
             system.hessian(), jacobian, model_active, mu, r_x, r_lambda,
             changed + options.max_num_active_set_changes, &round_dx,
-            &round_dlambda)) {
+            &round_dlambda) &&
+        !newton->SolveForActiveSet(subproblem, model_active, r_x, r_lambda,
+                                   &round_dx, &round_dlambda)) {
       break;
     }
     // GMRES checks no inertia: the model must at least curve upwards along

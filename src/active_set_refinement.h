@@ -19,10 +19,12 @@ namespace proxnlp::internal {
 
 // Re-solves the step (dx, dλ) that `newton` computed at `iterate` (whose
 // factorisation its solver still holds) with the active set read at its
-// linearised end, up to options.max_num_active_set_iterations times. Blocks
-// with a dense Π_N Jacobian are not refined. The result is a descent
+// linearised end, up to options.max_num_active_set_iterations times: by
+// GMRES with that factorisation, or, when GMRES does not converge, by a new
+// factorisation for the round's active set (which `newton` then keeps).
+// Blocks with a dense Π_N Jacobian are not refined. The result is a descent
 // direction of the merit; otherwise the step is left as it was.
-void RefineActiveSet(const NewtonStepOptions& options, const NewtonStep& newton,
+void RefineActiveSet(const NewtonStepOptions& options, NewtonStep* newton,
                      const MeritFunction& merit, const Subproblem& subproblem,
                      const Iterate& iterate, Eigen::VectorXd* dx,
                      Eigen::VectorXd* dlambda);

@@ -299,7 +299,7 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
       termination_.Fail(error);
       break;
     }
-    RefineActiveSet(options_.newton_step, newton_, merit_, current, iterate_,
+    RefineActiveSet(options_.newton_step, &newton_, merit_, current, iterate_,
                     &dx, &dlambda);
     newton_.EnsureProjectedDescent(current, iterate_, &dx, &dlambda);
 

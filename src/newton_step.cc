@@ -210,6 +210,25 @@ bool NewtonStep::SolveWithStepLimit(
   }
 }
 
+bool NewtonStep::SolveForActiveSet(const Subproblem& subproblem,
+                                   const std::vector<bool>& active,
+                                   const Vector& r_x, const Vector& r_lambda,
+                                   Vector* dx, Vector* dlambda) {
+  KktSolveStats stats;
+  std::string error;
+  const double start = WallTimeInSeconds();
+  const bool solved = kkt_->Solve(
+      system_.hessian(), system_.jacobian(merit_.evaluator().jacobian()),
+      active, subproblem.mu, r_x, r_lambda, dx, dlambda, &stats, &error);
+  statistics_.time_in_seconds += WallTimeInSeconds() - start;
+  statistics_.num_factorizations += stats.num_factorizations;
+  if (solved) {
+    ++(stats.used_condensed_system ? statistics_.num_condensed_linear_solves
+                                   : statistics_.num_full_kkt_linear_solves);
+  }
+  return solved;
+}
+
 void NewtonStep::EnsureProjectedDescent(const Subproblem& subproblem,
                                         const Iterate& iterate, Vector* dx,
                                         Vector* dlambda) const {

@@ -8,6 +8,7 @@
 #define PROXNLP_SRC_NEWTON_STEP_H_
 
 #include <string>
+#include <vector>
 
 #include "Eigen/Core"
 #include "kkt_solver.h"
@@ -61,6 +62,15 @@ class NewtonStep {
   void EnsureProjectedDescent(const Subproblem& subproblem,
                               const Iterate& iterate, Vector* dx,
                               Vector* dlambda) const;
+
+  // Factors the system of the last Compute again, for the active set
+  // `active` instead of the iterate's (inertia-corrected), and solves it
+  // with the right-hand sides (r_x, r_λ): for an active-set round that
+  // GMRES could not solve with the step's factorisation. The new
+  // factorisation replaces the kept one. False when the solver breaks down.
+  bool SolveForActiveSet(const Subproblem& subproblem,
+                         const std::vector<bool>& active, const Vector& r_x,
+                         const Vector& r_lambda, Vector* dx, Vector* dlambda);
 
   // The regularization memory after an accepted step, like
   // Levenberg–Marquardt's damping (see newton_step.cc).

@@ -56,7 +56,7 @@ TEST_F(ActiveSetRefinementTest, TheNewtonStepIgnoresTheInactiveRow) {
 }
 
 TEST_F(ActiveSetRefinementTest, ARoundPutsTheStepOnTheRow) {
-  RefineActiveSet(options_, *newton_, test_.merit(), subproblem_, iterate_,
+  RefineActiveSet(options_, newton_.get(), test_.merit(), subproblem_, iterate_,
                   &dx_, &dlambda_);
   // The model's minimum with the row active: x + dx = (0.5, 0.5) up to
   // O(μ), and λ + dλ the multiplier 1.5.
@@ -74,7 +74,7 @@ TEST_F(ActiveSetRefinementTest, NoRoundsLeaveTheStep) {
   NewtonStepOptions none = options_;
   none.max_num_active_set_iterations = 0;
   const VectorXd first = dx_;
-  RefineActiveSet(none, *newton_, test_.merit(), subproblem_, iterate_, &dx_,
+  RefineActiveSet(none, newton_.get(), test_.merit(), subproblem_, iterate_, &dx_,
                   &dlambda_);
   EXPECT_EQ(dx_, first);
 }

@@ -106,7 +106,9 @@ TEST(ThirtyPointRope, DynamicAutoDiffConstraintsConverge) {
                 HessianApproximation::GAUSS_NEWTON);
   EXPECT_EQ(gauss_newton.summary.termination_type,
             TerminationType::NO_CONVERGENCE);
-  EXPECT_GT(gauss_newton.violation, 0.1);
+  // Still infeasible at the limit (above 0.1 before issue 22's
+  // refactorisation of failed active-set rounds, 0.011 after).
+  EXPECT_GT(gauss_newton.violation, Solver::Options().primal_tolerance);
 }
 
 // --- What the Summary says ---------------------------------------------------

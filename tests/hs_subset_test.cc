@@ -123,6 +123,20 @@ TEST(HsSubset, Tp71InAtMostTenIterations) {
   EXPECT_LE(r.iterations, 10);
 }
 
+// A goal of issue 22 (no problem over 5× IPOPT's iterations): TP 106, a
+// linear objective under linear rows of gradient 0.0025 and bilinear rows
+// of 10⁴, in at most 75 iterations (IPOPT: 15). At μ = 10⁻⁶ its active-set
+// rounds need a new factorisation where GMRES with the step's fails;
+// without it the steps crossed the inequalities they had dropped and the
+// solve took 276 iterations (docs/algorithm.md, "Active-set rounds").
+TEST(HsSubset, Tp106WithinFiveTimesIpoptsIterations) {
+  ExpectSolvedToReference<106>();
+  using P = FindProblem<106, AllProblems>::type;
+  const SolveRecord r = SolveOnce<P>();
+  EXPECT_TRUE(r.converged) << r.status;
+  EXPECT_LE(r.iterations, 5 * 15);
+}
+
 // TP 2 (Rosenbrock with the bound x₂ ≥ 1.5, active at the solution the
 // book's x*, f* = 0.050426): its full steps cross the bound, and the
 // nonmonotone test let the projected iterates rise and fall for many
