@@ -41,6 +41,7 @@ struct NewtonStepOptions {
   double rho = 0.0;
   double max_step_to_iterate_ratio = 1e3;
   double min_step_regularization = 1e-4;
+  double regularization_floor_drop_ratio = 1.5;
   double max_regularization = 1e10;
   int max_num_active_set_iterations = 5;
   int max_num_active_set_changes = 20;

@@ -14,7 +14,9 @@ using SparseMatrix = Eigen::SparseMatrix<double>;
 // search cut below kShortStepSize, the next Newton systems start from δ ≥
 // max(min_step_regularization, kFloorGrowth × the cut step's δ); each full
 // step divides that floor by kFloorDecay, and below min_step_regularization
-// it is dropped.
+// it is dropped; a full step that decreased the merit by at least
+// regularization_floor_drop_ratio times the model's prediction drops it at
+// once.
 constexpr double kShortStepSize = 0.1;
 constexpr double kFloorGrowth = 2.0;
 constexpr double kFloorDecay = 10.0;
@@ -258,8 +260,19 @@ void NewtonStep::UpdateRegularizationFloor(const StepInfo& step) {
     regularization_floor_ = std::max(options_.min_step_regularization,
                                      kFloorGrowth * step.regularization);
   } else if (step.step_size == 1.0) {
+    // As Levenberg–Marquardt reads its damping off the ratio of actual to
+    // predicted decrease: a ratio well above 1 means the merit barely
+    // curves along the step (a linear objective along rows not yet active,
+    // say), whose length the floor's δ alone set, so each ÷10 only lets
+    // the next step grow tenfold towards what the merit allows.
+    const double predicted_decrease = -0.5 * step.merit_slope;
+    const bool nearly_linear =
+        predicted_decrease > 0.0 &&
+        step.merit_decrease >=
+            options_.regularization_floor_drop_ratio * predicted_decrease;
     regularization_floor_ /= kFloorDecay;
-    if (regularization_floor_ < options_.min_step_regularization) {
+    if (nearly_linear ||
+        regularization_floor_ < options_.min_step_regularization) {
       regularization_floor_ = 0.0;
     }
   }

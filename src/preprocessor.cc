@@ -162,6 +162,8 @@ MinimizerOptions TranslateMinimizerOptions(const Solver::Options& options,
   newton.rho = options.rho;
   newton.max_step_to_iterate_ratio = expert.max_step_to_iterate_ratio;
   newton.min_step_regularization = expert.min_step_regularization;
+  newton.regularization_floor_drop_ratio =
+      expert.regularization_floor_drop_ratio;
   newton.max_regularization = expert.max_regularization;
   newton.max_num_active_set_iterations = expert.max_num_active_set_iterations;
   newton.max_num_active_set_changes = expert.max_num_active_set_changes;

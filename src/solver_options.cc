@@ -194,6 +194,8 @@ bool Solver::Options::IsValid(std::string* error) const {
                  e.max_step_to_iterate_ratio);
   check.Positive("expert.min_step_regularization", e.min_step_regularization);
   check.Finite("expert.min_step_regularization", e.min_step_regularization);
+  check.Positive("expert.regularization_floor_drop_ratio",
+                 e.regularization_floor_drop_ratio);
   check.NonNegative("expert.max_num_active_set_iterations",
                     e.max_num_active_set_iterations);
   check.NonNegative("expert.max_num_active_set_changes",

@@ -11,6 +11,7 @@
 // jets, so the file stays cheap to compile.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <tuple>
 #include <type_traits>
@@ -135,6 +136,31 @@ TEST(HsSubset, Tp106WithinFiveTimesIpoptsIterations) {
   const SolveRecord r = SolveOnce<P>();
   EXPECT_TRUE(r.converged) << r.status;
   EXPECT_LE(r.iterations, 5 * 15);
+}
+
+// TP 116 (a linear objective, 15 inequalities, bounds): at μ = 3·10⁻⁶ its
+// full steps decrease the merit by twice what the Newton model predicts
+// (the merit is linear along them) while the regularization floor alone
+// sets their length; dropping the floor after such a step
+// (Solver::Options::Expert::regularization_floor_drop_ratio) saves
+// iterations (537 → 241 measured), which only decaying it ÷10 per step
+// spent.
+// It ends at f = 97.5910 against f(x*) = 97.5884, a KKT point within the
+// benchmark's 1e-4 of f* (IPOPT's 97.5875 too), not within this file's
+// 1e-6.
+TEST(HsSubset, Tp116DroppingTheFloorAfterANearlyLinearStepSavesIterations) {
+  using P = FindProblem<116, AllProblems>::type;
+  const SolveRecord with_drop = SolveOnce<P>();
+  const std::vector<double> x_star = P::Solution();
+  const double f_ref = P::Objective(x_star.data());
+  EXPECT_LE(with_drop.violation, kMaxViolation);
+  EXPECT_NEAR(with_drop.f, f_ref, 1e-4 * std::abs(f_ref));
+  proxnlp::Solver::Options options = BenchmarkProxnlpOptions();
+  options.expert.regularization_floor_drop_ratio =
+      std::numeric_limits<double>::infinity();
+  const SolveRecord without_drop = SolveOnce<P>(options);
+  EXPECT_TRUE(with_drop.converged) << with_drop.status;
+  EXPECT_LT(with_drop.iterations, without_drop.iterations);
 }
 
 // TP 2 (Rosenbrock with the bound x₂ ≥ 1.5, active at the solution the

@@ -83,6 +83,14 @@ struct Solver {
       /// The first δ of those re-solves, and the floor of the
       /// regularisation memory after a step the line search cut below 0.1.
       double min_step_regularization = 1e-4;
+      /// The regularisation memory is Levenberg–Marquardt-like damping: it
+      /// grows after a step the line search cut and decays ÷10 after a full
+      /// one. A full step whose merit decrease is at least this many times
+      /// the decrease the Newton model predicted (half the merit's slope
+      /// along it) drops it at once: the merit is nearly linear along the
+      /// step, so the damping, not the model, was what kept the step
+      /// short. Infinity disables the drop.
+      double regularization_floor_drop_ratio = 1.5;
       /// The Newton step linearises the constraints' projections at the
       /// current point, so a constraint the step crosses is seen only by
       /// the line search, which then cuts the step at the kink. With k > 0
