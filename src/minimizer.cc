@@ -19,6 +19,7 @@
 #include "quasi_newton.h"
 #include "robust_loss_hessian.h"
 #include "step_search.h"
+#include "subproblem_stall.h"
 #include "termination.h"
 
 namespace proxnlp::internal {
@@ -65,7 +66,8 @@ class PdalMinimizer {
                 evaluator->hessian_diagonal(), m_),
         search_(options.step_search, evaluator, merit_),
         termination_(options.termination, start_time),
-        infeasibility_(options.infeasibility) {}
+        infeasibility_(options.infeasibility),
+        stall_(options.outer_loop.max_num_stalled_inner_iterations) {}
 
   void Run(const Vector& x0, const Vector& lambda0, bool start_evaluated,
            Solver::Summary* summary, MinimizerResult* result);
@@ -113,6 +115,7 @@ class PdalMinimizer {
   StepSearch search_;
   Termination termination_;
   InfeasibilityDetector infeasibility_;
+  SubproblemStall stall_;
   std::unique_ptr<BclOuterLoop> outer_;
   std::unique_ptr<QuasiNewtonModel> quasi_newton_;
   Iterate iterate_;
@@ -140,30 +143,46 @@ bool PdalMinimizer::UpdateSubproblem(const Vector& c, double violation,
         last_step_norm <=
             kStalledStepRatio * std::max(1.0, InfNorm(iterate_.x));
     const Subproblem& subproblem = outer_->subproblem();
-    if (!stalled &&
-        InfNorm(merit_.LagrangianGradient(
-            subproblem, WithBoundMultipliers(iterate_.shifted.lambda_plus),
-            iterate_.x)) > outer_->omega()) {
-      // λ⁺ certifies the subproblem only once the dual iterate has caught
-      // up with it. Near a solution the dual iterate λ of the Newton steps
-      // is the sharper estimate (it is SQP's multiplier as μ → 0): when it
-      // meets ω, take it for λ_e, and the next steps are SQP-like steps on
-      // the original problem. Not in a first subproblem still far from
-      // feasible, and not at μ_min, where only λ⁺'s correction c/μ still
-      // moves the violation. Only for indicator sets with diagonal Π_N: on
-      // a penalty's rows or a cone's, λ need not lie in the set's normal
-      // cone. Not with the proximal term either, whose centre x_e would then
-      // move with every such update (docs/algorithm.md, "The outer loop").
-      if (update > 0 || outer_->at_mu_min() || options_.rho > 0.0 ||
-          projector_.has_penalties() || !projector_.dense_blocks().empty() ||
-          !(outer_->num_outer_iterations() > 0 || violation <= outer_->mu())) {
-        return true;
-      }
-      if (InfNorm(merit_.LagrangianGradient(
-              subproblem, WithBoundMultipliers(iterate_.lambda), iterate_.x)) >
-          outer_->omega()) {
-        return true;
-      }
+    // λ⁺ certifies the subproblem only once the dual iterate has caught up
+    // with it. Near a solution the dual iterate λ of the Newton steps is the
+    // sharper estimate (it is SQP's multiplier as μ → 0): when it meets ω,
+    // take it for λ_e, and the next steps are SQP-like steps on the original
+    // problem. Not in a first subproblem still far from feasible, and not at
+    // μ_min, where only λ⁺'s correction c/μ still moves the violation. Only
+    // for indicator sets with diagonal Π_N: on a penalty's rows or a cone's,
+    // λ need not lie in the set's normal cone. Not with the proximal term
+    // either, whose centre x_e would then move with every such update
+    // (docs/algorithm.md, "The outer loop").
+    const bool dual_iterate_estimate =
+        update == 0 && !outer_->at_mu_min() && !(options_.rho > 0.0) &&
+        !projector_.has_penalties() && projector_.dense_blocks().empty() &&
+        (outer_->num_outer_iterations() > 0 || violation <= outer_->mu());
+    const double stationarity = InfNorm(merit_.LagrangianGradient(
+        subproblem, WithBoundMultipliers(iterate_.shifted.lambda_plus),
+        iterate_.x));
+    const bool solved = stalled || stationarity <= outer_->omega();
+    const double dual_iterate_stationarity =
+        !solved && dual_iterate_estimate
+            ? InfNorm(merit_.LagrangianGradient(
+                  subproblem, WithBoundMultipliers(iterate_.lambda),
+                  iterate_.x))
+            : std::numeric_limits<double>::infinity();
+    const bool use_dual_iterate =
+        dual_iterate_estimate && dual_iterate_stationarity < stationarity;
+    // A subproblem whose stationarity (of the estimate the update may use)
+    // has hovered just above ω for a while is solved as well as its steps
+    // can solve it: the outer update goes on (subproblem_stall.h).
+    const bool hovering =
+        !solved && update == 0 && stall_.enabled() &&
+        stall_.Update(use_dual_iterate ? dual_iterate_stationarity
+                                       : stationarity,
+                      outer_->omega());
+    if (!solved && !hovering &&
+        !(dual_iterate_estimate &&
+          dual_iterate_stationarity <= outer_->omega())) {
+      return true;
+    }
+    if (!solved && use_dual_iterate) {
       iterate_.shifted.lambda_plus = iterate_.lambda;
     }
     const Vector estimate = iterate_.shifted.lambda_plus;
@@ -201,6 +220,7 @@ bool PdalMinimizer::UpdateSubproblem(const Vector& c, double violation,
     }
     // The merit function changed with μ or λ_e.
     search_.StartSubproblem();
+    stall_.Reset();
     merit_.Shift(outer_->subproblem(), evaluator_->constraints(),
                  &iterate_.shifted);
   }

@@ -31,6 +31,9 @@ struct OuterLoopOptions {
   double scaled_dual_tolerance = 1e-6;
   // The user's dual tolerance, for the infeasibility test at μ_min.
   double dual_tolerance = 1e-6;
+  // Iterations without progress near ω after which a subproblem counts as
+  // solved (subproblem_stall.h); 0: never.
+  int max_num_stalled_inner_iterations = 10;
   // The proximal weight ρ: its centre x_e moves with every multiplier
   // update, which the outer loop must know (see BclOuterLoop).
   double rho = 0.0;

@@ -153,6 +153,8 @@ MinimizerOptions TranslateMinimizerOptions(const Solver::Options& options,
   outer.omega_init = expert.omega_init;
   outer.eta_exponent = expert.eta_exponent;
   outer.omega_exponent = expert.omega_exponent;
+  outer.max_num_stalled_inner_iterations =
+      expert.max_num_stalled_inner_iterations;
   outer.primal_tolerance = options.primal_tolerance;
   outer.scaled_dual_tolerance = scaling.ToScaledDual(options.dual_tolerance);
   outer.dual_tolerance = options.dual_tolerance;

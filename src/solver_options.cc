@@ -222,6 +222,8 @@ bool Solver::Options::IsValid(std::string* error) const {
   check.Positive("expert.omega_exponent", e.omega_exponent);
   check.NonNegative("expert.line_search_nonmonotone_memory",
                     e.line_search_nonmonotone_memory);
+  check.NonNegative("expert.max_num_stalled_inner_iterations",
+                    e.max_num_stalled_inner_iterations);
   check.NonNegative("expert.max_num_second_order_corrections",
                     e.max_num_second_order_corrections);
   return check.ok();

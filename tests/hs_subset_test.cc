@@ -142,9 +142,10 @@ TEST(HsSubset, Tp106WithinFiveTimesIpoptsIterations) {
 // full steps decrease the merit by twice what the Newton model predicts
 // (the merit is linear along them) while the regularization floor alone
 // sets their length; dropping the floor after such a step
-// (Solver::Options::Expert::regularization_floor_drop_ratio) saves
-// iterations (537 → 241 measured), which only decaying it ÷10 per step
-// spent.
+// (Solver::Options::Expert::regularization_floor_drop_ratio) saves the
+// iterations that only decaying it ÷10 per step spent (measured: 489 → 194
+// with the default options, 537 → 241 with
+// max_num_stalled_inner_iterations = 0).
 // It ends at f = 97.5910 against f(x*) = 97.5884, a KKT point within the
 // benchmark's 1e-4 of f* (IPOPT's 97.5875 too), not within this file's
 // 1e-6.

@@ -166,6 +166,10 @@ std::vector<BrokenRule> BrokenRules() {
       {"max_num_binding_set_resolves negative",
        [](O* o) { o->expert.max_num_binding_set_resolves = -2; },
        p + "expert.max_num_binding_set_resolves = -2 must be non-negative."},
+      {"max_num_stalled_inner_iterations negative",
+       [](O* o) { o->expert.max_num_stalled_inner_iterations = -1; },
+       p + "expert.max_num_stalled_inner_iterations = -1 must be "
+           "non-negative."},
       {"mu_keep_progress_ratio negative",
        [](O* o) { o->expert.mu_keep_progress_ratio = -0.5; },
        p + "expert.mu_keep_progress_ratio = -0.5 must be non-negative."},

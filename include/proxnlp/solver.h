@@ -145,6 +145,13 @@ struct Solver {
       /// On an outer iteration that accepts the multipliers,
       /// ω ← ω μ^omega_exponent.
       double omega_exponent = 1.0;
+      /// A subproblem whose stationarity ‖∇F + Jᵀλ‖∞ (for the multiplier
+      /// estimate the outer update would use: λ⁺, or the dual iterate where
+      /// the outer loop may take it) has not halved in this many iterations
+      /// while within twice the inner tolerance ω counts as solved: the
+      /// outer update runs (new multipliers, or a smaller μ) instead of more
+      /// steps that do not get below ω. 0 disables it.
+      int max_num_stalled_inner_iterations = 10;
 
       // --- Line search ------------------------------------------------------
 
