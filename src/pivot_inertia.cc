@@ -1,18 +1,11 @@
 #include "pivot_inertia.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <string>
 
 namespace proxnlp::internal {
-namespace {
-
-std::string InertiaString(int num_positive, int num_negative, int num_zero) {
-  return "(" + std::to_string(num_positive) + ", " +
-         std::to_string(num_negative) + ", " + std::to_string(num_zero) + ")";
-}
-
-}  // namespace
 
 PivotInertia::PivotInertia(int n, int m)
     : n_(n), m_(m), hessian_diagonal_(n), off_diagonal_row_max_(n + m) {}
@@ -72,9 +65,29 @@ bool PivotInertia::HasWantedInertia(double delta, double mu,
     }
   }
   if (num_positive == n_ && num_negative == m_) return true;
-  *rejection = "inertia (+, -, 0) = " +
-               InertiaString(num_positive, num_negative, num_zero) + ", need " +
-               InertiaString(n_, m_, 0);
+  // Formatted in place, without printf's format parsing: a rejected δ is
+  // routine in the inertia search, and the caller's string keeps its
+  // capacity from one trial to the next.
+  char text[128];
+  char* end = text;
+  auto append = [&](const char* literal) {
+    for (; *literal != '\0'; ++literal) *end++ = *literal;
+  };
+  auto append_int = [&](int value) {
+    end = std::to_chars(end, text + sizeof(text), value).ptr;
+  };
+  append("inertia (+, -, 0) = (");
+  append_int(num_positive);
+  append(", ");
+  append_int(num_negative);
+  append(", ");
+  append_int(num_zero);
+  append("), need (");
+  append_int(n_);
+  append(", ");
+  append_int(m_);
+  append(", 0)");
+  rejection->assign(text, end);
   return false;
 }
 
