@@ -14,7 +14,9 @@ using SparseMatrix = Eigen::SparseMatrix<double>;
 // search cut below kShortStepSize, the next Newton systems start from δ ≥
 // max(min_step_regularization, kFloorGrowth × the cut step's δ); each full
 // step divides that floor by kFloorDecay, and below min_step_regularization
-// it is dropped.
+// it is dropped; a full step that decreased the merit by at least
+// regularization_floor_drop_ratio times the model's prediction drops it at
+// once.
 constexpr double kShortStepSize = 0.1;
 constexpr double kFloorGrowth = 2.0;
 constexpr double kFloorDecay = 10.0;
@@ -230,6 +232,25 @@ bool NewtonStep::SolveWithStepLimit(
   }
 }
 
+bool NewtonStep::SolveForActiveSet(const Subproblem& subproblem,
+                                   const std::vector<bool>& active,
+                                   const Vector& r_x, const Vector& r_lambda,
+                                   Vector* dx, Vector* dlambda) {
+  KktSolveStats stats;
+  std::string error;
+  const double start = WallTimeInSeconds();
+  const bool solved = kkt_->Solve(
+      system_.hessian(), system_.jacobian(merit_.evaluator().jacobian()),
+      active, subproblem.mu, r_x, r_lambda, dx, dlambda, &stats, &error);
+  statistics_.time_in_seconds += WallTimeInSeconds() - start;
+  statistics_.num_factorizations += stats.num_factorizations;
+  if (solved) {
+    ++(stats.used_condensed_system ? statistics_.num_condensed_linear_solves
+                                   : statistics_.num_full_kkt_linear_solves);
+  }
+  return solved;
+}
+
 void NewtonStep::EnsureProjectedDescent(const Subproblem& subproblem,
                                         const Iterate& iterate, Vector* dx,
                                         Vector* dlambda) const {
@@ -259,8 +280,19 @@ void NewtonStep::UpdateRegularizationFloor(const StepInfo& step) {
     regularization_floor_ = std::max(options_.min_step_regularization,
                                      kFloorGrowth * step.regularization);
   } else if (step.step_size == 1.0) {
+    // As Levenberg–Marquardt reads its damping off the ratio of actual to
+    // predicted decrease: a ratio well above 1 means the merit barely
+    // curves along the step (a linear objective along rows not yet active,
+    // say), whose length the floor's δ alone set, so each ÷10 only lets
+    // the next step grow tenfold towards what the merit allows.
+    const double predicted_decrease = -0.5 * step.merit_slope;
+    const bool nearly_linear =
+        predicted_decrease > 0.0 &&
+        step.merit_decrease >=
+            options_.regularization_floor_drop_ratio * predicted_decrease;
     regularization_floor_ /= kFloorDecay;
-    if (regularization_floor_ < options_.min_step_regularization) {
+    if (nearly_linear ||
+        regularization_floor_ < options_.min_step_regularization) {
       regularization_floor_ = 0.0;
     }
   }

@@ -154,6 +154,8 @@ MinimizerOptions TranslateMinimizerOptions(const Solver::Options& options,
   outer.omega_init = expert.omega_init;
   outer.eta_exponent = expert.eta_exponent;
   outer.omega_exponent = expert.omega_exponent;
+  outer.max_num_stalled_inner_iterations =
+      expert.max_num_stalled_inner_iterations;
   outer.primal_tolerance = options.primal_tolerance;
   outer.scaled_dual_tolerance = scaling.ToScaledDual(options.dual_tolerance);
   outer.dual_tolerance = options.dual_tolerance;
@@ -163,6 +165,8 @@ MinimizerOptions TranslateMinimizerOptions(const Solver::Options& options,
   newton.rho = options.rho;
   newton.max_step_to_iterate_ratio = expert.max_step_to_iterate_ratio;
   newton.min_step_regularization = expert.min_step_regularization;
+  newton.regularization_floor_drop_ratio =
+      expert.regularization_floor_drop_ratio;
   newton.max_regularization = expert.max_regularization;
   newton.max_num_active_set_iterations = expert.max_num_active_set_iterations;
   newton.max_num_active_set_changes = expert.max_num_active_set_changes;

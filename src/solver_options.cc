@@ -194,6 +194,8 @@ bool Solver::Options::IsValid(std::string* error) const {
                  e.max_step_to_iterate_ratio);
   check.Positive("expert.min_step_regularization", e.min_step_regularization);
   check.Finite("expert.min_step_regularization", e.min_step_regularization);
+  check.Positive("expert.regularization_floor_drop_ratio",
+                 e.regularization_floor_drop_ratio);
   check.NonNegative("expert.max_num_active_set_iterations",
                     e.max_num_active_set_iterations);
   check.NonNegative("expert.max_num_active_set_changes",
@@ -220,6 +222,8 @@ bool Solver::Options::IsValid(std::string* error) const {
   check.Positive("expert.omega_exponent", e.omega_exponent);
   check.NonNegative("expert.line_search_nonmonotone_memory",
                     e.line_search_nonmonotone_memory);
+  check.NonNegative("expert.max_num_stalled_inner_iterations",
+                    e.max_num_stalled_inner_iterations);
   check.NonNegative("expert.max_num_second_order_corrections",
                     e.max_num_second_order_corrections);
   return check.ok();

@@ -86,6 +86,14 @@ struct Solver {
       /// The first δ of those re-solves, and the floor of the
       /// regularisation memory after a step the line search cut below 0.1.
       double min_step_regularization = 1e-4;
+      /// The regularisation memory is Levenberg–Marquardt-like damping: it
+      /// grows after a step the line search cut and decays ÷10 after a full
+      /// one. A full step whose merit decrease is at least this many times
+      /// the decrease the Newton model predicted (half the merit's slope
+      /// along it) drops it at once: the merit is nearly linear along the
+      /// step, so the damping, not the model, was what kept the step
+      /// short. Infinity disables the drop.
+      double regularization_floor_drop_ratio = 1.5;
       /// The Newton step linearises the constraints' projections at the
       /// current point, so a constraint the step crosses is seen only by
       /// the line search, which then cuts the step at the kink. With k > 0
@@ -140,6 +148,13 @@ struct Solver {
       /// On an outer iteration that accepts the multipliers,
       /// ω ← ω μ^omega_exponent.
       double omega_exponent = 1.0;
+      /// A subproblem whose stationarity ‖∇F + Jᵀλ‖∞ (for the multiplier
+      /// estimate the outer update would use: λ⁺, or the dual iterate where
+      /// the outer loop may take it) has not halved in this many iterations
+      /// while within twice the inner tolerance ω counts as solved: the
+      /// outer update runs (new multipliers, or a smaller μ) instead of more
+      /// steps that do not get below ω. 0 disables it.
+      int max_num_stalled_inner_iterations = 10;
 
       // --- Line search ------------------------------------------------------
 
