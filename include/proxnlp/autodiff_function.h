@@ -86,6 +86,7 @@ class AutoDiffFunction final
     static_assert(kNumOutputs != ceres::DYNAMIC,
                   "With kNumOutputs == ceres::DYNAMIC, pass the number of "
                   "outputs to the constructor.");
+    ReserveSecondOrderStorage(kNumOutputs);
   }
 
   /// For kNumOutputs == ceres::DYNAMIC: the number of outputs is chosen at run
@@ -97,6 +98,7 @@ class AutoDiffFunction final
                   "The number of outputs is fixed by kNumOutputs; use the "
                   "constructor without num_outputs.");
     Base::set_num_residuals(num_outputs);
+    ReserveSecondOrderStorage(num_outputs);
   }
 
   /// Takes over other's functor and its ownership (and the number of outputs,
@@ -148,12 +150,7 @@ class AutoDiffFunction final
     }
     if (all_weights_zero) return true;
 
-    /// On the heap: a jet holds (n + 1)(n + 2)/2 doubles, too many to put
-    /// n + num_outputs of them on the stack for the larger n. One buffer per
-    /// thread and instantiation, kept from call to call, so that a Newton
-    /// iteration allocates nothing (a function object may be shared by
-    /// blocks evaluated on several threads, so not a member).
-    thread_local std::vector<SecondOrderScalar> storage;
+    std::vector<SecondOrderScalar>& storage = SecondOrderStorage();
     storage.clear();
     storage.reserve(n + num_outputs);
     std::vector<SecondOrderScalar>& inputs = storage;
@@ -198,6 +195,23 @@ class AutoDiffFunction final
   const Functor& functor() const { return *functor_; }
 
  private:
+  /// The jets of EvaluateWeightedHessian: on the heap, since a jet holds
+  /// (n + 1)(n + 2)/2 doubles, too many to put n + num_outputs of them on the
+  /// stack for the larger n. One buffer per thread and instantiation, kept
+  /// from call to call, so that a Newton iteration allocates nothing (a
+  /// function object may be shared by blocks evaluated on several threads,
+  /// so not a member).
+  static std::vector<SecondOrderScalar>& SecondOrderStorage() {
+    thread_local std::vector<SecondOrderScalar> storage;
+    return storage;
+  }
+  /// Sizes the constructing thread's buffer now, where a solve usually runs:
+  /// a block whose multipliers stay zero for a while would otherwise first
+  /// need it in the middle of a solve.
+  static void ReserveSecondOrderStorage(int num_outputs) {
+    SecondOrderStorage().reserve(kNumParameters + num_outputs);
+  }
+
   std::unique_ptr<Functor> functor_;
   ceres::Ownership ownership_;
 };
