@@ -1,5 +1,6 @@
-// Solver::Options::linear_solver_ordering: the user's elimination group for
-// SPARSE_SCHUR, as Ceres's linear_solver_ordering.
+// SPARSE_SCHUR's elimination group: found automatically and reported in the
+// Summary, or given by Solver::Options::linear_solver_ordering as Ceres's
+// linear_solver_ordering.
 
 #include <algorithm>
 #include <cmath>
@@ -99,6 +100,33 @@ double MaxDifference(const std::vector<double>& a,
   double d = 0.0;
   for (size_t i = 0; i < a.size(); ++i) d = std::max(d, std::abs(a[i] - b[i]));
   return d;
+}
+
+// Without an ordering the group is found, and reported, by the solver.
+TEST_F(OrderingTest, TheAutomaticGroupIsReportedInTheSummary) {
+  for (const LinearSolverType type :
+       {LinearSolverType::SPARSE_SCHUR, LinearSolverType::SPARSE_CHOLESKY}) {
+    SCOPED_TRACE(ToString(type));
+    Solver::Options options;
+    options.linear_solver_type = type;
+    Solver::Summary summary;
+    Solve(options, problem_.get(), &summary);
+    ASSERT_EQ(summary.termination_type, TerminationType::CONVERGENCE)
+        << summary.message;
+    const bool schur = type == LinearSolverType::SPARSE_SCHUR;
+    // The points are the group; the cameras share them and the constraint.
+    EXPECT_EQ(summary.num_eliminated_blocks, schur ? kNumPoints : 0);
+    EXPECT_EQ(summary.num_eliminated_parameters, schur ? 3 * kNumPoints : 0);
+    EXPECT_EQ(summary.FullReport().find("Eliminated blocks") !=
+                  std::string::npos,
+              schur);
+    double distance2 = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      distance2 += (cameras_[1][i] - cameras_[2][i]) *
+                   (cameras_[1][i] - cameras_[2][i]);
+    }
+    EXPECT_NEAR(distance2, 4.0, 1e-6);
+  }
 }
 
 TEST_F(OrderingTest, PointsFirstEliminatesThePointsAndMatchesAutomatic) {
