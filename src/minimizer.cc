@@ -86,7 +86,8 @@ class PdalMinimizer {
   }
   // JᵀΠ_N(c), the gradient of ½‖Π_N(c)‖², without the components hard
   // bounds block.
-  // (Into a buffer the next call overwrites, as the next two.)
+  // Into a buffer that the next call overwrites (as WithBoundMultipliers
+  // does its own): an iteration allocates nothing.
   const Vector& ViolationGradient(const Vector& normal) {
     violation_gradient_.noalias() = evaluator_->jacobian().transpose() * normal;
     bounds_.BlockGradient(iterate_.x, &violation_gradient_);
