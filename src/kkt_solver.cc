@@ -142,19 +142,16 @@ void MultiplyKkt(const SparseMatrix& hessian, const SparseMatrix& jacobian,
   }
   for (int j = 0; j < n; ++j) out_x[j] += delta * v_x[j];
   if (m == 0) return;
-  // J_Aᵀ v_λ, then J v_x masked, less μ v_λ.
+  // J_Aᵀ v_λ and J v_x in one pass over J (each sum still in Eigen's
+  // order), then J v_x masked, less μ v_λ.
   for (int j = 0; j < n; ++j) {
     double row_sum = 0.0;
     for (SparseMatrix::InnerIterator it(jacobian, j); it; ++it) {
       const int i = static_cast<int>(it.row());
       row_sum += it.value() * (mask[i] * v_lambda[i]);
+      out_lambda[i] += it.value() * v_x[j];
     }
     out_x[j] += row_sum;
-  }
-  for (int j = 0; j < n; ++j) {
-    for (SparseMatrix::InnerIterator it(jacobian, j); it; ++it) {
-      out_lambda[it.row()] += it.value() * v_x[j];
-    }
   }
   for (int i = 0; i < m; ++i) {
     out_lambda[i] = mask[i] * out_lambda[i] - mu * v_lambda[i];
