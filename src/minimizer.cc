@@ -106,10 +106,11 @@ class PdalMinimizer {
   void SizeWorkspaces(KktSolver* kkt);
 
   // The BCL updates at the current iterate while its subproblem is solved
-  // to ω. False (after ending the solve) when the problem is found
-  // infeasible.
+  // (to ω, or, while the constraints are not met to primal_tolerance, by
+  // Ceres's function tolerance for `last_step`, the step that led here).
+  // False (after ending the solve) when the problem is found infeasible.
   bool UpdateSubproblem(const Vector& c, double violation,
-                        double last_step_norm);
+                        bool constraints_met, const StepInfo& last_step);
 
   const MinimizerOptions& options_;
   const Program& program_;
@@ -207,7 +208,9 @@ void PdalMinimizer::SizeWorkspaces(KktSolver* kkt) {
 }
 
 bool PdalMinimizer::UpdateSubproblem(const Vector& c, double violation,
-                                     double last_step_norm) {
+                                     bool constraints_met,
+                                     const StepInfo& last_step) {
+  const double last_step_norm = last_step.step_norm;
   for (int update = 0; m_ > 0 && update < kMaxOuterUpdatesPerIteration;
        ++update) {
     // A step that no longer moves x means the subproblem is solved as well
@@ -235,7 +238,23 @@ bool PdalMinimizer::UpdateSubproblem(const Vector& c, double violation,
     const double stationarity = InfNorm(merit_.LagrangianGradient(
         subproblem, WithBoundMultipliers(iterate_.shifted.lambda_plus),
         iterate_.x));
-    const bool solved = stalled || stationarity <= outer_->omega();
+    // While the constraints are not met, a full step that changed the cost
+    // and the merit by no more than Ceres's function tolerance, as the model
+    // predicted, has solved the subproblem to the relative accuracy the
+    // final test asks for (termination.h): an absolute ω would ask an
+    // objective of size 10⁵ for digits its rounding does not hold, and the
+    // outer loop, not the subproblem, has the violation left to remove.
+    // That accuracy is enough for the cost, not always for the multipliers,
+    // to which the merit is insensitive as μ → 0: once the constraints are
+    // met, ω alone decides.
+    const bool relatively_solved =
+        update == 0 && !constraints_met && !stalled &&
+        !(stationarity <= outer_->omega()) &&
+        StepMeetsFunctionTolerance(
+            last_step, evaluator_->cost() + last_step.cost_decrease,
+            evaluator_->cost(), options_.termination.function_tolerance);
+    const bool solved =
+        stalled || relatively_solved || stationarity <= outer_->omega();
     const double dual_iterate_stationarity =
         !solved && dual_iterate_estimate
             ? InfNorm(merit_.LagrangianGradient(
@@ -388,7 +407,11 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
     }
 
     // The outer loop, then the Newton step of the subproblem.
-    if (!UpdateSubproblem(c, violation, step.step_norm)) break;
+    if (!UpdateSubproblem(
+            c, violation,
+            user_violation <= options_.termination.primal_tolerance, step)) {
+      break;
+    }
     const Subproblem& current = outer_->subproblem();
     Vector& dx = dx_;
     Vector& dlambda = dlambda_;

@@ -39,7 +39,7 @@ const IterationSummary& Termination::Record(const IterateReport& report) {
   previous_iteration_end_ = now;
   last_complementarity_ = report.kkt.complementarity;
   last_x_norm_ = report.x_norm;
-  last_merit_slope_ = report.step.merit_slope;
+  last_step_ = report.step;
   const bool rounding_step =
       row.iteration > 0 &&
       row.step_norm <= kRoundingStepRatio * std::max(1.0, report.x_norm);
@@ -68,6 +68,18 @@ const IterationSummary& Termination::Record(const IterateReport& report) {
                 row.cumulative_time_in_seconds);
   }
   return iterations_.back();
+}
+
+bool StepMeetsFunctionTolerance(const StepInfo& step, double cost_before,
+                                double cost_after, double function_tolerance) {
+  if (!(function_tolerance > 0.0) || step.step_size != 1.0 ||
+      step.regularization != 0.0) {
+    return false;
+  }
+  const double bound = function_tolerance * std::abs(cost_before);
+  return std::abs(cost_before - cost_after) <= bound &&
+         std::abs(step.merit_decrease) <= bound &&
+         0.5 * std::abs(step.merit_slope) <= bound;
 }
 
 namespace {
@@ -115,7 +127,7 @@ bool Termination::Converged(double scaled_cost, bool ceres_tests_apply) {
   // The Newton model's decrease for the full step is half the slope: a
   // cost that barely moved while the model promised more is a flat region
   // or a poor model, not a minimum.
-  const double predicted = 0.5 * std::abs(last_merit_slope_);
+  const double predicted = 0.5 * std::abs(last_step_.merit_slope);
   const double function_bound =
       options_.function_tolerance * std::abs(previous);
   std::string message;
@@ -131,6 +143,16 @@ bool Termination::Converged(double scaled_cost, bool ceres_tests_apply) {
     const double relative = previous == 0.0 ? 0.0 : change / std::abs(previous);
     message = "Function tolerance reached: |cost change| / |cost| = " +
               Format(relative) + " <= function_tolerance.";
+  } else if (!ceres_tests_apply && row.iteration > 0 &&
+             row.primal_infeasibility <= primal &&
+             last_complementarity_ <= primal &&
+             StepMeetsFunctionTolerance(last_step_, previous, scaled_cost,
+                                        options_.function_tolerance)) {
+    const double relative = previous == 0.0 ? 0.0 : change / std::abs(previous);
+    message = "Function tolerance reached with the constraints met: |cost "
+              "change| / |cost| = " +
+              Format(relative) + " <= function_tolerance, " +
+              ResidualsText() + ".";
   } else if (ceres_tests_apply && full_step && row.regularization == 0.0 &&
              options_.parameter_tolerance > 0.0 &&
              row.step_norm <= (last_x_norm_ + options_.parameter_tolerance) *

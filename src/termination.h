@@ -33,6 +33,17 @@ struct IterateReport {
   StepInfo step;        // the step that led here
 };
 
+// Ceres's function-tolerance test, for the accepted step that took the
+// (scaled) cost from cost_before to cost_after: a full, unregularised step
+// that changed the cost, and the merit, by at most function_tolerance of
+// cost_before, while the Newton model (half the merit's slope) predicted no more. A
+// cost that barely moved while the model promised more is a flat region or
+// a poor model, not a minimum; a step the inertia correction shortened
+// predicts less than the Newton step would. False when function_tolerance
+// is 0.
+bool StepMeetsFunctionTolerance(const StepInfo& step, double cost_before,
+                                double cost_after, double function_tolerance);
+
 class Termination {
  public:
   // `start_time` is the Solve's start (steady clock, seconds).
@@ -53,7 +64,10 @@ class Termination {
   // that led to it changed the (scaled) cost by at most function_tolerance
   // of it (and the Newton model predicted no more), or, unregularised,
   // moved x by at most (‖x‖∞ + parameter_tolerance) parameter_tolerance;
-  // or when the steps have stopped moving x beyond
+  // with augmented-Lagrangian rows, when the iterate meets primal_tolerance
+  // and its step passes StepMeetsFunctionTolerance (the constraints are
+  // met, and the objective is as stationary as ceres::Solve asks of an
+  // unconstrained one); or when the steps have stopped moving x beyond
   // rounding for kRoundingLevelIterations iterations and the KKT residuals
   // are within kNearToleranceFactor of the tolerances. The callbacks see
   // the converged iterate too; there is nothing left for their answer to
@@ -142,8 +156,8 @@ class Termination {
   // Consecutive iterates reached by a step at the rounding level.
   int rounding_level_iterations_ = 0;
   double last_x_norm_ = 0.0;
-  // The merit's slope along the step that led to the last iterate.
-  double last_merit_slope_ = 0.0;
+  // The step that led to the last iterate.
+  StepInfo last_step_;
   bool ended_ = false;
   TerminationType type_ = TerminationType::FAILURE;
   std::string message_;

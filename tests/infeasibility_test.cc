@@ -509,6 +509,9 @@ TEST(Degenerate, NondifferentiableSolutionReturnsTheBestIterate) {
   Solver::Options options;
   options.primal_tolerance = 1e-10;
   options.dual_tolerance = 1e-10;
+  // The KKT test alone, which no iterate can pass here: Ceres's function
+  // tolerance would end the solve at x ≈ 0 before the wandering starts.
+  options.function_tolerance = 0.0;
   options.update_state_every_iteration = true;
   options.callbacks = {&recorder};
   Solver::Summary summary;

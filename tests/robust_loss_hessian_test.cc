@@ -307,6 +307,9 @@ Solver::Summary SolveHuberLineFit(HessianApproximation hessian,
   options.hessian_approximation = hessian;
   options.primal_tolerance = 1e-10;
   options.dual_tolerance = 1e-10;
+  // The KKT test alone, which measures the rates: Ceres's function
+  // tolerance would end the linear tail of Ceres's model early.
+  options.function_tolerance = 0.0;
   Solver::Summary summary;
   Solve(options, &problem, &summary);
   ab_out[0] = ab[0];

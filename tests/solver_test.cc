@@ -589,19 +589,92 @@ TEST(SolverTest, FunctionToleranceStopsBoundedSolvesLikeCeres) {
   EXPECT_GT(summary.dual_infeasibility, TightOptions().dual_tolerance);
 }
 
-TEST(SolverTest, FunctionToleranceIsIgnoredWithAugmentedLagrangianRows) {
+TEST(SolverTest, FunctionToleranceWithAugmentedLagrangianRowsWaitsForThem) {
   // A bound kept as an augmented-Lagrangian row (hard_parameter_bounds
-  // off) puts a penalty in the merit, and iterates may leave the box: only
-  // the KKT test may end the solve.
-  Solver::Options options = TightOptions();
-  options.hard_parameter_bounds = false;
-  options.function_tolerance = 1e-2;
+  // off) and active at the solution: the iterates may leave the box, so
+  // Ceres's rule may end the solve only at an iterate that meets
+  // primal_tolerance, and there the cost is as near the minimum as the
+  // rule makes an unconstrained one.
+  constexpr double kUpper = 0.25;
+  Solver::Options tight_options = TightOptions();
+  tight_options.hard_parameter_bounds = false;
   double m, c;
-  const Solver::Summary summary = SolveCurveFit(options, 10.0, &m, &c);
+  const Solver::Summary tight = SolveCurveFit(tight_options, kUpper, &m, &c);
+  ASSERT_EQ(tight.termination_type, TerminationType::CONVERGENCE)
+      << tight.FullReport();
+  EXPECT_THAT(tight.message, ::testing::Not(HasSubstr("Function")));
+  for (double function_tolerance : {1e-6, 1e-3}) {
+    SCOPED_TRACE(function_tolerance);
+    Solver::Options options = tight_options;
+    options.function_tolerance = function_tolerance;
+    const Solver::Summary summary = SolveCurveFit(options, kUpper, &m, &c);
+    ASSERT_EQ(summary.termination_type, TerminationType::CONVERGENCE)
+        << summary.FullReport();
+    EXPECT_THAT(summary.message,
+                HasSubstr("Function tolerance reached with the constraints "
+                          "met"));
+    EXPECT_LT(summary.num_iterations, tight.num_iterations);
+    EXPECT_LE(summary.primal_infeasibility, options.primal_tolerance);
+    EXPECT_LE(m, kUpper + options.primal_tolerance);
+    EXPECT_NEAR(summary.final_cost, tight.final_cost,
+                function_tolerance * tight.final_cost);
+    EXPECT_GT(summary.dual_infeasibility, options.dual_tolerance);
+  }
+}
+
+// m + c = 0.5 on the curve fit's two parameters.
+struct FitSumConstraint {
+  template <typename T>
+  bool operator()(const T* m, const T* c, T* out) const {
+    out[0] = m[0] + c[0] - T(0.5);
+    return true;
+  }
+};
+
+TEST(SolverTest, FunctionToleranceEndsConstrainedSubproblemsLikeCeres) {
+  // An exponential fit to data with large residuals (±2x about the
+  // curve), as plain AutoDiffCostFunctions: even under EXACT their Σ r∇²r
+  // is missing and each subproblem converges only linearly, as Ceres's
+  // Gauss–Newton does. With
+  // Ceres's function tolerance a subproblem ends once its steps change the
+  // cost by that fraction, and the solve once the constraint is met: in
+  // fewer iterations than the KKT test alone, at a cost as near the
+  // minimum as ceres::Solve would stop at.
+  auto solve = [](double function_tolerance, double* m, double* c) {
+    *m = 0.0;
+    *c = 0.0;
+    ceres::Problem borrowed;
+    for (int i = 0; i < 50; ++i) {
+      const double x = 0.1 * i;
+      const double y = std::exp(0.3 * x + 0.1) + (i % 2 ? 2.0 : -2.0) * x;
+      borrowed.AddResidualBlock(
+          new ceres::AutoDiffCostFunction<ExponentialResidual, 1, 1, 1>(
+              new ExponentialResidual(x, y)),
+          nullptr, m, c);
+    }
+    Problem problem(&borrowed);
+    problem.AddEqualityConstraintBlock(
+        new AutoDiffFunction<FitSumConstraint, 1, 1, 1>(new FitSumConstraint),
+        m, c);
+    Solver::Options options = TightOptions();
+    options.function_tolerance = function_tolerance;
+    Solver::Summary summary;
+    Solve(options, &problem, &summary);
+    return summary;
+  };
+  double m, c;
+  const Solver::Summary tight = solve(0.0, &m, &c);
+  ASSERT_EQ(tight.termination_type, TerminationType::CONVERGENCE)
+      << tight.FullReport();
+  const Solver::Summary summary = solve(1e-6, &m, &c);
   ASSERT_EQ(summary.termination_type, TerminationType::CONVERGENCE)
       << summary.FullReport();
-  EXPECT_THAT(summary.message, ::testing::Not(HasSubstr("Function")));
-  EXPECT_LE(summary.dual_infeasibility, options.dual_tolerance);
+  EXPECT_THAT(summary.message,
+              HasSubstr("Function tolerance reached with the constraints met"));
+  EXPECT_NEAR(m + c, 0.5, TightOptions().primal_tolerance);
+  EXPECT_NEAR(summary.final_cost, tight.final_cost, 1e-5 * tight.final_cost);
+  EXPECT_LT(summary.num_iterations, tight.num_iterations)
+      << summary.num_iterations << " vs " << tight.num_iterations;
 }
 
 // 1e4 (x − 3)² as a Ceres residual, and x ≤ 1: x* = 1, λ* = 2e4 (3 − 1).

@@ -123,9 +123,17 @@ TEST(Stress, RandomProblemsEndWithAStatusAndNeverAWrongConvergence) {
       // Checked from the functions themselves, not from the summary.
       EXPECT_LE(random_problem.Violation(), 1e-5) << summary.FullReport();
       const double tolerance = Solver::Options().dual_tolerance;
-      if (summary.message.find("Function tolerance") == 0 ||
-          summary.message.find("Parameter tolerance") == 0) {
-        // Ceres's tests, only where no augmented-Lagrangian row exists.
+      const Solver::Options defaults;
+      if (summary.message.find("Function tolerance reached with the "
+                               "constraints met") == 0) {
+        // Ceres's function test with constraint blocks: only at an iterate
+        // that meets primal_tolerance.
+        EXPECT_LE(summary.primal_infeasibility, defaults.primal_tolerance);
+        EXPECT_LE(summary.complementarity, defaults.primal_tolerance);
+      } else if (summary.message.find("Function tolerance") == 0 ||
+                 summary.message.find("Parameter tolerance") == 0) {
+        // Ceres's tests as such, only where no augmented-Lagrangian row
+        // exists.
         EXPECT_EQ(summary.num_constraint_blocks, 0) << summary.message;
       } else if (summary.message.find("rounding level") != std::string::npos) {
         EXPECT_LE(summary.dual_infeasibility, 100.0 * tolerance);

@@ -52,6 +52,12 @@ DEFINE_double(time_limit, 600.0, "Time limit of each solve in seconds.");
 DEFINE_int32(max_num_iterations, 1000, "Iteration limit of both solvers.");
 DEFINE_double(tolerance, 1e-6,
               "proxnlp primal and dual tolerances; IPOPT tol.");
+DEFINE_double(proxnlp_function_tolerance, 0.0,
+              "proxnlp function_tolerance. 0, the benchmark's default: the "
+              "KKT test alone, which is IPOPT's, so that both solvers stop "
+              "at the same accuracy (Solver::Options' default is Ceres's "
+              "1e-6, which ends a solve earlier, once the constraints are "
+              "met).");
 DEFINE_double(max_torque, 5.0, "Torque limit of both joints, N·m.");
 DEFINE_int32(repetitions, 1,
              "Run each solve this many times and keep the fastest.");
@@ -97,6 +103,7 @@ void RunProxnlp(int n, SolveRecord* record) {
   options.max_solver_time_in_seconds = FLAGS_time_limit;
   options.primal_tolerance = FLAGS_tolerance;
   options.dual_tolerance = FLAGS_tolerance;
+  options.function_tolerance = FLAGS_proxnlp_function_tolerance;
   options.num_threads = FLAGS_num_threads;
   options.minimizer_progress_to_stdout = FLAGS_progress;
   Solver::Summary summary;
