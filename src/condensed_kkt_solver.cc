@@ -79,12 +79,13 @@ class CondensedSystemSolver final : public KktSolverBase {
         &condensed_workspace_, z);
   }
 
-  // S(δ) grows ill-conditioned as μ shrinks, and refinement against K(δ)
-  // may not recover the accuracy lost.
+  // S(δ) grows ill-conditioned as μ shrinks (its rounding error like
+  // ‖J_A‖²/μ, against K(δ)'s ‖K(δ)‖), and refinement against K(δ) may not
+  // recover the accuracy lost.
   bool AcceptsRefinedStep(double residual_norm,
-                          const Vector& rhs) const override {
-    return residual_norm <= options().condensed_acceptance_relative_tolerance *
-                                (1.0 + rhs.lpNorm<Eigen::Infinity>());
+                          double scale) const override {
+    return residual_norm <=
+           options().condensed_acceptance_relative_tolerance * scale;
   }
 
   CondensedMatrixPattern pattern_;

@@ -211,6 +211,38 @@ bool KktSolver::SolveWithLastFactorization(
   return true;
 }
 
+double KktInfNorm(const SparseMatrix& hessian, const SparseMatrix& jacobian,
+                  const Vector& mask, double mu, double delta,
+                  Vector* row_sums) {
+  const int n = static_cast<int>(hessian.cols());
+  const int m = static_cast<int>(jacobian.rows());
+  row_sums->setZero(n + m);
+  double* x_sums = row_sums->data();
+  double* lambda_sums = row_sums->data() + n;
+  for (int j = 0; j < n; ++j) {
+    double diagonal = delta;
+    for (SparseMatrix::InnerIterator it(hessian, j); it; ++it) {
+      const int i = static_cast<int>(it.row());
+      if (i == j) {
+        diagonal += it.value();
+      } else if (i > j) {
+        x_sums[i] += std::abs(it.value());
+        x_sums[j] += std::abs(it.value());
+      }
+    }
+    x_sums[j] += std::abs(diagonal);
+  }
+  for (int j = 0; j < n; ++j) {
+    for (SparseMatrix::InnerIterator it(jacobian, j); it; ++it) {
+      const int i = static_cast<int>(it.row());
+      x_sums[j] += mask[i] * std::abs(it.value());
+      lambda_sums[i] += mask[i] * std::abs(it.value());
+    }
+  }
+  for (int i = 0; i < m; ++i) lambda_sums[i] += mu;
+  return n + m == 0 ? 0.0 : row_sums->lpNorm<Eigen::Infinity>();
+}
+
 std::unique_ptr<KktSolver> KktSolver::Create(const KktSolverOptions& options,
                                              const SparseMatrix& hessian,
                                              const SparseMatrix& jacobian,

@@ -48,9 +48,9 @@ struct KktSolverOptions {
   int max_num_refinement_steps = 5;
   // Refinement stops when ‖residual‖∞ ≤ this × (1 + ‖rhs‖∞).
   double refinement_relative_tolerance = 1e-14;
-  // SPARSE_CHOLESKY only: a condensed solution whose refined residual is
-  // above this × (1 + ‖rhs‖∞) is discarded and the step solved by LDLᵀ of
-  // the full system.
+  // SPARSE_CHOLESKY and SPARSE_SCHUR: a condensed solution x whose refined
+  // residual is above this × (1 + ‖rhs‖∞ + ‖K(δ)‖∞‖x‖∞), a backward error,
+  // is discarded and the step solved by LDLᵀ of the full system.
   double condensed_acceptance_relative_tolerance = 1e-10;
   // SPARSE_SCHUR: the columns to eliminate, one entry per primal unknown
   // (from Solver::Options::linear_solver_ordering); empty: the solver finds
@@ -215,6 +215,12 @@ bool ValidateKktSolveArguments(int n, int m, const SparseMatrix& hessian,
 void MultiplyKkt(const SparseMatrix& hessian, const SparseMatrix& jacobian,
                  const Vector& mask, double mu, double delta, const Vector& v,
                  Vector* out);
+
+// ‖K(δ)‖∞, the largest absolute row sum, from the same operands as
+// MultiplyKkt; `row_sums` is its workspace (n + m entries).
+double KktInfNorm(const SparseMatrix& hessian, const SparseMatrix& jacobian,
+                  const Vector& mask, double mu, double delta,
+                  Vector* row_sums);
 
 }  // namespace proxnlp::internal
 

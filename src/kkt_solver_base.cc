@@ -114,7 +114,11 @@ KktSolverBase::SolveOutcome KktSolverBase::TrySolve(
       &solution, &refinement_);
   stats->num_refinement_steps = refinement.num_steps;
   stats->residual_norm = refinement.residual_norm;
-  if (!AcceptsRefinedStep(refinement.residual_norm, rhs)) {
+  const double scale =
+      1.0 + rhs.lpNorm<Eigen::Infinity>() +
+      KktInfNorm(hessian, jacobian, mask_, mu_, delta, &row_sums_) *
+          solution.lpNorm<Eigen::Infinity>();
+  if (!AcceptsRefinedStep(refinement.residual_norm, scale)) {
     *error = "KktSolver: the refined step's residual " +
              std::to_string(refinement.residual_norm) +
              " is above the acceptance tolerance.";

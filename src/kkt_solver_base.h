@@ -114,9 +114,12 @@ class KktSolverBase : public KktSolver {
   // false when the solve failed.
   virtual bool SolveInPlace(const SparseMatrix& jacobian, Vector* b) = 0;
   // Whether a refined step with residual ‖K(δ)·step + rhs‖∞ = residual_norm
-  // is accurate enough to return. Every step is, by default.
+  // is accurate enough to return, `scale` being 1 + ‖rhs‖∞ +
+  // ‖K(δ)‖∞‖step‖∞: a residual of rounding size relative to it is all a
+  // backward-stable factorisation of K(δ) would give. Every step is, by
+  // default.
   virtual bool AcceptsRefinedStep(double /*residual_norm*/,
-                                  const Vector& /*rhs*/) const {
+                                  double /*scale*/) const {
     return true;
   }
 
@@ -149,6 +152,8 @@ class KktSolverBase : public KktSolver {
   Vector rhs_;
   Vector solution_;
   RefinementWorkspace refinement_;
+  // KktInfNorm's row sums.
+  Vector row_sums_;
   // What the last rejected δ showed (a member: its capacity is kept).
   std::string rejection_;
 };

@@ -245,9 +245,9 @@ class SchurSystemSolver final : public KktSolverBase {
 
   // As for the condensed solver: S(δ) grows ill-conditioned as μ shrinks.
   bool AcceptsRefinedStep(double residual_norm,
-                          const Vector& rhs) const override {
-    return residual_norm <= options().condensed_acceptance_relative_tolerance *
-                                (1.0 + rhs.lpNorm<Eigen::Infinity>());
+                          double scale) const override {
+    return residual_norm <=
+           options().condensed_acceptance_relative_tolerance * scale;
   }
 
   CondensedMatrixPattern pattern_;

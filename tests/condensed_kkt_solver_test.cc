@@ -192,6 +192,35 @@ TEST(CondensedKktSolver, TinyMuFallsBackToTheFullSystem) {
   EXPECT_TRUE(stats.used_condensed_system);
 }
 
+// A bundle adjustment's focal lengths give H entries of 1e12 beside O(1)
+// ones: no solve of K gets its residual below 1e-10 in absolute terms, the
+// full LDLᵀ no more than the condensed one. The acceptance test is a
+// backward error, relative to ‖K‖‖x‖, so the condensed solve is kept,
+// and it is as accurate as a pivoted dense LU of the full system.
+TEST(CondensedKktSolver, ABadlyScaledHessianKeepsTheCondensedSolve) {
+  System s = RandomSystem(20, 12, 1e-4, 8);
+  Vector scales = Vector::Ones(20);
+  scales.head(3).setConstant(1e6);
+  s.h = scales.asDiagonal() * s.h * scales.asDiagonal();
+  auto solver = MakeCondensed(s);
+  ASSERT_NE(solver, nullptr);
+  KktSolveStats stats;
+  const Vector step = SolveOrDie(solver.get(), s, &stats);
+  EXPECT_TRUE(stats.used_condensed_system);
+  const MatrixXd k = s.Kkt();
+  const double scale = 1.0 + s.Rhs().lpNorm<Eigen::Infinity>() +
+                       k.cwiseAbs().rowwise().sum().maxCoeff() *
+                           step.lpNorm<Eigen::Infinity>();
+  const double residual = (k * step + s.Rhs()).lpNorm<Eigen::Infinity>();
+  // The case this test is about: a residual the absolute test rejected.
+  EXPECT_GT(residual, 1e-10 * (1.0 + s.Rhs().lpNorm<Eigen::Infinity>()));
+  EXPECT_LE(residual, 1e-14 * scale);
+  const Vector reference = s.Reference();
+  const double reference_residual =
+      (k * reference + s.Rhs()).lpNorm<Eigen::Infinity>();
+  EXPECT_LE(residual, 10.0 * reference_residual + 1e-14 * scale);
+}
+
 TEST(CondensedKktSolver, RejectsAMismatchedPattern) {
   const System s = RandomSystem(8, 3, 1e-2, 7);
   auto solver = MakeCondensed(s);

@@ -63,7 +63,7 @@ class ScriptedKktSolver final : public KktSolverBase {
   }
 
   bool AcceptsRefinedStep(double /*residual_norm*/,
-                          const Vector& /*rhs*/) const override {
+                          double /*scale*/) const override {
     return accepts;
   }
 

@@ -576,6 +576,26 @@ TEST_P(KktSolverTest, SolveWithLastFactorizationMatchesADirectSolve) {
       other.r_lambda, 1, &short_step.dx, &short_step.dlambda));
 }
 
+// ‖K(δ)‖∞ from H's lower triangle, the masked J and μ, against the dense
+// matrix; with a row of J inactive and an off-diagonal H entry that stands
+// for two.
+TEST(KktInfNormTest, MatchesTheDenseMatrix) {
+  for (unsigned seed = 90; seed < 95; ++seed) {
+    SCOPED_TRACE(seed);
+    KktProblem p = MakeProblem(LinSpaced(7, -2.0, 5.0), 3, 1e-3, seed);
+    p.active[1] = false;
+    Vector mask(3);
+    for (int i = 0; i < 3; ++i) mask[i] = p.active[i] ? 1.0 : 0.0;
+    // Large enough to flip the sign of H's diagonal entries near −2.
+    const double delta = 3.0;
+    Vector row_sums;
+    const double norm =
+        KktInfNorm(p.hessian, p.jacobian, mask, p.mu, delta, &row_sums);
+    const MatrixXd k = DenseKkt(p, delta);
+    EXPECT_NEAR(norm, k.cwiseAbs().rowwise().sum().maxCoeff(), 1e-12 * norm);
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Types, KktSolverTest,
     ::testing::Values(LinearSolverType::DENSE_LDLT,

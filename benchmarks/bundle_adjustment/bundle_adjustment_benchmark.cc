@@ -124,6 +124,7 @@ DEFINE_string(proxnlp_linear_solver, "AUTO",
               "proxnlp's linear_solver_type: AUTO, SPARSE_SCHUR, "
               "SPARSE_CHOLESKY or SPARSE_LDLT.");
 DEFINE_bool(progress, false, "Print the solvers' per-iteration output.");
+DEFINE_bool(full_reports, false, "Print proxnlp's FullReport of each solve.");
 
 namespace proxnlp::benchmarks {
 namespace {
@@ -534,6 +535,7 @@ void SolveWithProxnlp(const std::string& variant, const Truth& truth,
   }
   Solver::Summary summary;
   TimedSolve(options, &problem, &summary, record);
+  if (FLAGS_full_reports) std::printf("%s\n", summary.FullReport().c_str());
   record->max_violation = MaxViolation(variant, truth, scene);
   SetStatus(std::string(ToString(summary.termination_type)) + " " +
                 ToString(summary.linear_solver_type_used),
