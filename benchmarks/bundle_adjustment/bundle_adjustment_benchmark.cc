@@ -266,14 +266,27 @@ void CorruptObservations(double pixel_noise, double outlier_ratio,
 }
 
 // The start: the true scene perturbed, except the gauge (camera 0's pose,
-// camera 1's x translation).
+// camera 1's x translation). A camera's rotation and centre are perturbed
+// apart, each by `noise`: adding noise to t = −R c instead would move the
+// centre of a camera far along the path by ‖c‖ times the rotation noise
+// (2 units at the 100th camera, behind the points it sees).
 void PerturbStart(double noise, Random* random, Scene* scene) {
   for (int i = 0; i < scene->num_cameras(); ++i) {
     double* camera = scene->camera(i);
-    for (int k = 0; k < 6; ++k) {
-      if (i == 0 || (i == 1 && k == 3)) continue;
-      camera[k] += noise * random->Normal();
+    if (i == 0) {
+      camera[6] *= 1.0 + noise * random->Normal();
+      continue;
     }
+    double centre[3];
+    Centre(camera, centre);
+    for (int k = 0; k < 3; ++k) camera[k] += noise * random->Normal();
+    for (int k = 0; k < 3; ++k) {
+      if (i == 1 && k == 0) continue;
+      centre[k] += noise * random->Normal();
+    }
+    double rotated[3];
+    ceres::AngleAxisRotatePoint(camera, centre, rotated);
+    for (int k = 0; k < 3; ++k) camera[3 + k] = -rotated[k];
     camera[6] *= 1.0 + noise * random->Normal();
   }
   for (double& coordinate : scene->points) {

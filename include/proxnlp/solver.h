@@ -188,25 +188,29 @@ struct Solver {
     /// space) is at most this, and the primal quantities are at most
     /// primal_tolerance.
     double dual_tolerance = 1e-6;
-    /// Ceres's function tolerance, for problems without augmented-Lagrangian
-    /// rows (no constraint blocks; parameter bounds allowed when
-    /// hard_parameter_bounds is on): converged when a full Newton step
-    /// changes the cost by at most this fraction of it, |ΔF| ≤
-    /// function_tolerance · |F|, as ceres::Solve decides, with Ceres's
-    /// default. One guard: the Newton model must predict as little, so that
-    /// a step across a flat region (HS TP 25, where the cost barely moves
-    /// though the minimum is far) does not end the solve. Ignored with
-    /// constraint blocks or with bounds as augmented-Lagrangian rows, where
-    /// the iterates may be infeasible and a stalled objective does not
-    /// imply a KKT point. 0 disables it.
+    /// Ceres's function tolerance, with Ceres's default: converged when a
+    /// full Newton step changes the cost by at most this fraction of it,
+    /// |ΔF| ≤ function_tolerance · |F|, as ceres::Solve decides. One guard:
+    /// the Newton model must predict as little, so that a step across a
+    /// flat region (HS TP 25, where the cost barely moves though the
+    /// minimum is far) does not end the solve. Without constraint blocks
+    /// (parameter bounds allowed when hard_parameter_bounds is on) that is
+    /// the whole test. With augmented-Lagrangian rows it applies to
+    /// unregularised steps that also change the merit that little: while
+    /// the constraints are violated beyond primal_tolerance, such a step
+    /// ends the current subproblem (the outer loop updates the multipliers
+    /// and μ), and once they are met, with the complementarity, it ends the
+    /// solve, with a dual infeasibility that can be above dual_tolerance
+    /// (the same trade ceres::Solve makes). 0 disables it, leaving the KKT
+    /// test alone, which is IPOPT's.
     double function_tolerance = 1e-6;
-    /// Ceres's parameter tolerance, where function_tolerance applies:
-    /// converged when a full, unregularised Newton step moves x by at most
+    /// Ceres's parameter tolerance, on problems without augmented-Lagrangian
+    /// rows (as function_tolerance's whole test): converged when a full, unregularised Newton step moves x by at most
     /// (‖x‖∞ + parameter_tolerance) · parameter_tolerance (∞-norms, in
     /// tangent space), with Ceres's default. 0 disables it.
     double parameter_tolerance = 1e-8;
-    /// Ceres's gradient tolerance, where function_tolerance applies:
-    /// converged when the ∞-norm of the (projected) gradient is at most
+    /// Ceres's gradient tolerance, on problems without augmented-Lagrangian
+    /// rows: converged when the ∞-norm of the (projected) gradient is at most
     /// this, with Ceres's default. It matters only below dual_tolerance,
     /// which is the same test for every problem.
     double gradient_tolerance = 1e-10;
