@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <type_traits>
 
 #include "glog/logging.h"
 
@@ -165,23 +166,9 @@ void BlockSparsePattern::AddTransposeProduct(int block_id, const double* a,
   const int rows = row_sizes_[block.row_block];
   const int cols = col_sizes_[block.col_block];
   const bool diagonal = skip_[block_id] != 0;
-  // Where row 0 of each column of the block would be (ValueIndex(id, 0, c)).
-  constexpr int kMaxFixedColumns = 3;
-  int column_value_index[kMaxFixedColumns];
-  if (rows == 3 && cols == 3 && (depth == 3 || depth == 6)) {
-    for (int c = 0; c < 3; ++c)
-      column_value_index[c] = ValueIndex(block_id, 0, c);
-    if (depth == 3) {
-      AddTransposeProductLoops<3, 3, 3>(rows, cols, depth, diagonal, a, b,
-                                        column_value_index, matrix_values);
-    } else {
-      AddTransposeProductLoops<3, 3, 6>(rows, cols, depth, diagonal, a, b,
-                                        column_value_index, matrix_values);
-    }
-    return;
-  }
   // On the stack for the usual block sizes: this runs for every block of
-  // every evaluation.
+  // every evaluation. Where row 0 of each column of the block would be
+  // (ValueIndex(id, 0, c)).
   constexpr int kMaxStackColumns = 32;
   int stack_indices[kMaxStackColumns];
   std::vector<int> heap_indices;
@@ -191,6 +178,31 @@ void BlockSparsePattern::AddTransposeProduct(int block_id, const double* a,
     indices = heap_indices.data();
   }
   for (int c = 0; c < cols; ++c) indices[c] = ValueIndex(block_id, 0, c);
+  // The fixed sizes of pose graphs (3 × 3 blocks of 3 or 6 residuals) and
+  // of bundle adjustment (9-parameter cameras, 3-parameter points, 2
+  // residuals).
+  auto fixed = [&](auto rows_tag, auto cols_tag, auto depth_tag) {
+    AddTransposeProductLoops<decltype(rows_tag)::value,
+                             decltype(cols_tag)::value,
+                             decltype(depth_tag)::value>(
+        rows, cols, depth, diagonal, a, b, indices, matrix_values);
+  };
+  using Three = std::integral_constant<int, 3>;
+  using Nine = std::integral_constant<int, 9>;
+  using Two = std::integral_constant<int, 2>;
+  using Six = std::integral_constant<int, 6>;
+  if (rows == 3 && cols == 3 && depth == 3) {
+    return fixed(Three(), Three(), Three());
+  }
+  if (rows == 3 && cols == 3 && depth == 6) {
+    return fixed(Three(), Three(), Six());
+  }
+  if (depth == 2 && (rows == 3 || rows == 9) && (cols == 3 || cols == 9)) {
+    if (rows == 3 && cols == 3) return fixed(Three(), Three(), Two());
+    if (rows == 9 && cols == 9) return fixed(Nine(), Nine(), Two());
+    if (rows == 3) return fixed(Three(), Nine(), Two());
+    return fixed(Nine(), Three(), Two());
+  }
   AddTransposeProductLoops<0, 0, 0>(rows, cols, depth, diagonal, a, b,
                                     indices, matrix_values);
 }

@@ -114,11 +114,15 @@ KktSolverBase::SolveOutcome KktSolverBase::TrySolve(
       &solution, &refinement_);
   stats->num_refinement_steps = refinement.num_steps;
   stats->residual_norm = refinement.residual_norm;
-  const double scale =
-      1.0 + rhs.lpNorm<Eigen::Infinity>() +
-      KktInfNorm(hessian, jacobian, mask_, mu_, delta, &row_sums_) *
-          solution.lpNorm<Eigen::Infinity>();
-  if (!AcceptsRefinedStep(refinement.residual_norm, scale)) {
+  // The scale's ‖K(δ)‖∞ term only when the residual needs it: it costs a
+  // pass over H and J, and the answer is the same.
+  const double rhs_scale = 1.0 + rhs.lpNorm<Eigen::Infinity>();
+  if (!AcceptsRefinedStep(refinement.residual_norm, rhs_scale) &&
+      !AcceptsRefinedStep(
+          refinement.residual_norm,
+          rhs_scale +
+              KktInfNorm(hessian, jacobian, mask_, mu_, delta, &row_sums_) *
+                  solution.lpNorm<Eigen::Infinity>())) {
     *error = "KktSolver: the refined step's residual " +
              std::to_string(refinement.residual_norm) +
              " is above the acceptance tolerance.";
