@@ -90,6 +90,8 @@ KktSolverBase::SolveOutcome KktSolverBase::TrySolve(
 
   Vector& rhs = rhs_;
   rhs.resize(size);
+  // Sized with the others, although only a rejected step uses it.
+  row_sums_.resize(size);
   rhs.head(n_) = r_x;
   rhs.tail(m_) = r_lambda;
 
