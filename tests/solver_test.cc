@@ -346,6 +346,32 @@ struct RosenbrockResidual {
   }
 };
 
+// Without any constraint row the merit is the cost and the line search is
+// monotone, as ceres::Solve's is by default: every accepted step lowers the
+// cost. Rosenbrock's valley from the far starts is where a nonmonotone test
+// accepts increases.
+TEST(SolverTest, UnconstrainedStepsNeverRaiseTheCost) {
+  for (const double start : {-1.2, -3.0, 4.0}) {
+    SCOPED_TRACE(start);
+    double x[2] = {start, 1.0};
+    Problem problem;
+    problem.objective()->AddResidualBlock(
+        new ceres::AutoDiffCostFunction<RosenbrockResidual, 2, 2>(
+            new RosenbrockResidual),
+        nullptr, x);
+    Solver::Summary summary;
+    Solve(TightOptions(), &problem, &summary);
+    ASSERT_EQ(summary.termination_type, TerminationType::CONVERGENCE)
+        << summary.FullReport();
+    EXPECT_NEAR(x[0], 1.0, 1e-8);
+    EXPECT_NEAR(x[1], 1.0, 1e-8);
+    for (size_t i = 1; i < summary.iterations.size(); ++i) {
+      EXPECT_LE(summary.iterations[i].cost, summary.iterations[i - 1].cost)
+          << "iteration " << i;
+    }
+  }
+}
+
 // With x1 ≤ 0.5 the minimum is on the bound: for fixed x1 the best x2 is x1²,
 // and (1 − x1)² decreases up to x1 = 1, so x* = (0.5, 0.25), F* = 0.125.
 TEST(SolverTest, RosenbrockWithActiveUpperBound) {
