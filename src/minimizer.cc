@@ -301,9 +301,9 @@ bool PdalMinimizer::UpdateSubproblem(const Vector& c, double violation,
         const double user_violation = InfNorm(user_normal);
         // The gradient of ½‖Π_N(c)‖² is JᵀΠ_N(c), small wherever the
         // violation is: below a violation of 1 the test is relative to it,
-        // so that a nearly feasible iterate (violation 2e-6 against a
-        // tolerance of 1e-8, dual_tolerance 1e-4) is not declared
-        // stationary for the violation while J has full rank.
+        // so that a nearly feasible iterate (a small violation, still above
+        // a tighter primal_tolerance, under a looser dual_tolerance) is not
+        // declared stationary for the violation while J has full rank.
         if (infeasibility_.ClearlyInfeasible(user_violation) &&
             InfNorm(ViolationGradient(normal)) <=
                 options_.outer_loop.dual_tolerance *

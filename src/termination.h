@@ -36,11 +36,11 @@ struct IterateReport {
 // Ceres's function-tolerance test, for the accepted step that took the
 // (scaled) cost from cost_before to cost_after: a full, unregularised step
 // that changed the cost, and the merit, by at most function_tolerance of
-// cost_before, while the Newton model (half the merit's slope) predicted no more. A
-// cost that barely moved while the model promised more is a flat region or
-// a poor model, not a minimum; a step the inertia correction shortened
-// predicts less than the Newton step would. False when function_tolerance
-// is 0.
+// cost_before, while the Newton model (half the merit's slope) predicted
+// no more. A cost that barely moved while the model promised more is a
+// flat region or a poor model, not a minimum; a step the inertia
+// correction shortened predicts less than the Newton step would. False
+// when function_tolerance is 0.
 bool StepMeetsFunctionTolerance(const StepInfo& step, double cost_before,
                                 double cost_after, double function_tolerance);
 

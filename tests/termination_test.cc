@@ -260,6 +260,41 @@ TEST(Termination, ParameterToleranceLikeCeres) {
   EXPECT_FALSE(ends(1e-7, 1.0, true, 1e-4));
 }
 
+// With augmented-Lagrangian rows the function test ends the solve only at
+// an iterate that meets primal_tolerance (violation and complementarity),
+// after a full, unregularised step that changed the cost and the merit by
+// at most function_tolerance of the cost, the model predicting no more.
+TEST(Termination, FunctionToleranceWithConstraintsWaitsForThem) {
+  TerminationOptions options;
+  options.primal_tolerance = 1e-8;
+  options.dual_tolerance = 1e-8;
+  options.function_tolerance = 1e-6;
+  auto converged = [&](double violation, double complementarity,
+                       double regularization, double merit_decrease) {
+    Termination termination(options, Now());
+    termination.Record(Report(0, 10.0, 1e-3, 1.0, 1e-3));
+    EXPECT_FALSE(termination.Converged(10.0, false));
+    IterateReport report = Report(1, 10.0 - 1e-6, violation, 1e-2,
+                                  complementarity);
+    report.step.regularization = regularization;
+    report.step.merit_decrease = merit_decrease;
+    report.step.merit_slope = -2e-6;
+    termination.Record(report);
+    const bool result = termination.Converged(10.0 - 1e-6, false);
+    if (result) {
+      EXPECT_THAT(termination.message(),
+                  HasSubstr("Function tolerance reached with the constraints "
+                            "met"));
+    }
+    return result;
+  };
+  EXPECT_TRUE(converged(1e-9, 1e-9, 0.0, 1e-6));
+  EXPECT_FALSE(converged(1e-7, 1e-9, 0.0, 1e-6));   // violated
+  EXPECT_FALSE(converged(1e-9, 1e-7, 0.0, 1e-6));   // complementarity
+  EXPECT_FALSE(converged(1e-9, 1e-9, 1e-4, 1e-6));  // regularised step
+  EXPECT_FALSE(converged(1e-9, 1e-9, 0.0, 1e-3));   // the merit still moves
+}
+
 // The function tolerance also asks the Newton model: a full step that
 // barely changed the cost while the model predicted a decrease (half the
 // merit's slope) larger than the tolerance does not end the solve.

@@ -205,13 +205,14 @@ struct Solver {
     /// test alone, which is IPOPT's.
     double function_tolerance = 1e-6;
     /// Ceres's parameter tolerance, on problems without augmented-Lagrangian
-    /// rows (as function_tolerance's whole test): converged when a full, unregularised Newton step moves x by at most
-    /// (‖x‖∞ + parameter_tolerance) · parameter_tolerance (∞-norms, in
-    /// tangent space), with Ceres's default. 0 disables it.
+    /// rows (as function_tolerance's whole test): converged when a full,
+    /// unregularised Newton step moves x by at most (‖x‖∞ +
+    /// parameter_tolerance) · parameter_tolerance (∞-norms, in tangent
+    /// space), with Ceres's default. 0 disables it.
     double parameter_tolerance = 1e-8;
     /// Ceres's gradient tolerance, on problems without augmented-Lagrangian
-    /// rows: converged when the ∞-norm of the (projected) gradient is at most
-    /// this, with Ceres's default. It matters only below dual_tolerance,
+    /// rows: converged when the ∞-norm of the (projected) gradient is at
+    /// most this, with Ceres's default. It matters only below dual_tolerance,
     /// which is the same test for every problem.
     double gradient_tolerance = 1e-10;
 
