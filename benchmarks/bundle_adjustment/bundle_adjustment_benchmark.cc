@@ -266,7 +266,7 @@ void CorruptObservations(double pixel_noise, double outlier_ratio,
 }
 
 // The start: the true scene perturbed, except the gauge (camera 0's pose,
-// camera 1's x translation). A camera's rotation and centre are perturbed
+// the x of camera 1's centre). A camera's rotation and centre are perturbed
 // apart, each by `noise`: adding noise to t = −R c instead would move the
 // centre of a camera far along the path by ‖c‖ times the rotation noise
 // (2 units at the 100th camera, behind the points it sees).
