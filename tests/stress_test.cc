@@ -122,8 +122,8 @@ TEST(Stress, RandomProblemsEndWithAStatusAndNeverAWrongConvergence) {
     if (summary.termination_type == TerminationType::CONVERGENCE) {
       // Checked from the functions themselves, not from the summary.
       EXPECT_LE(random_problem.Violation(), 1e-5) << summary.FullReport();
-      const double tolerance = Solver::Options().dual_tolerance;
       const Solver::Options defaults;
+      const double tolerance = defaults.dual_tolerance;
       if (summary.message.find("Function tolerance reached with the "
                                "constraints met") == 0) {
         // Ceres's function test with constraint blocks: only at an iterate
