@@ -248,9 +248,8 @@ bool PdalMinimizer::UpdateSubproblem(const Vector& c, double violation,
     // to which the merit is insensitive as μ → 0: once the constraints are
     // met, ω alone decides.
     const bool relatively_solved =
-        update == 0 && !constraints_met && !stalled &&
-        !(stationarity <= outer_->omega()) &&
-        StepMeetsFunctionTolerance(
+        update == 0 && !constraints_met &&
+        StepMeetsFunctionToleranceWithConstraints(
             last_step, evaluator_->cost() + last_step.cost_decrease,
             evaluator_->cost(), options_.termination.function_tolerance);
     const bool solved =

@@ -5,9 +5,9 @@
 #include "bound_projection.h"
 #include "constraint_projector.h"
 #include "elimination_group.h"
-#include "linear_solver_ordering.h"
 #include "finite_difference_hessian.h"
 #include "hard_bounds.h"
+#include "linear_solver_ordering.h"
 #include "problem_impl.h"
 
 namespace proxnlp::internal {

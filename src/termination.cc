@@ -72,14 +72,21 @@ const IterationSummary& Termination::Record(const IterateReport& report) {
 
 bool StepMeetsFunctionTolerance(const StepInfo& step, double cost_before,
                                 double cost_after, double function_tolerance) {
-  if (!(function_tolerance > 0.0) || step.step_size != 1.0 ||
-      step.regularization != 0.0) {
-    return false;
-  }
+  if (!(function_tolerance > 0.0) || step.step_size != 1.0) return false;
   const double bound = function_tolerance * std::abs(cost_before);
   return std::abs(cost_before - cost_after) <= bound &&
-         std::abs(step.merit_decrease) <= bound &&
          0.5 * std::abs(step.merit_slope) <= bound;
+}
+
+bool StepMeetsFunctionToleranceWithConstraints(const StepInfo& step,
+                                               double cost_before,
+                                               double cost_after,
+                                               double function_tolerance) {
+  return step.regularization == 0.0 &&
+         std::abs(step.merit_decrease) <=
+             function_tolerance * std::abs(cost_before) &&
+         StepMeetsFunctionTolerance(step, cost_before, cost_after,
+                                    function_tolerance);
 }
 
 namespace {
@@ -121,15 +128,12 @@ bool Termination::Converged(double scaled_cost, bool ceres_tests_apply) {
   // Ceres's tests count only full steps, since a step the line search cut
   // short changes the cost and x little for another reason.
   const bool full_step = row.iteration > 0 && row.step_size == 1.0;
-  const double change = std::abs(previous_scaled_cost_ - scaled_cost);
   const double previous = previous_scaled_cost_;
   previous_scaled_cost_ = scaled_cost;
-  // The Newton model's decrease for the full step is half the slope: a
-  // cost that barely moved while the model promised more is a flat region
-  // or a poor model, not a minimum.
-  const double predicted = 0.5 * std::abs(last_step_.merit_slope);
-  const double function_bound =
-      options_.function_tolerance * std::abs(previous);
+  // The cost change of the function tests' messages.
+  const double relative_change =
+      previous == 0.0 ? 0.0
+                      : std::abs(previous - scaled_cost) / std::abs(previous);
   std::string message;
   if (within(1.0)) {
     message = "Primal and dual infeasibility below tolerance.";
@@ -137,21 +141,20 @@ bool Termination::Converged(double scaled_cost, bool ceres_tests_apply) {
              row.dual_infeasibility <= options_.gradient_tolerance) {
     message = "Gradient tolerance reached: |gradient| = " +
               Format(row.dual_infeasibility) + " <= gradient_tolerance.";
-  } else if (ceres_tests_apply && full_step &&
-             options_.function_tolerance > 0.0 && change <= function_bound &&
-             predicted <= function_bound) {
-    const double relative = previous == 0.0 ? 0.0 : change / std::abs(previous);
+  } else if (ceres_tests_apply && row.iteration > 0 &&
+             StepMeetsFunctionTolerance(last_step_, previous, scaled_cost,
+                                        options_.function_tolerance)) {
     message = "Function tolerance reached: |cost change| / |cost| = " +
-              Format(relative) + " <= function_tolerance.";
+              Format(relative_change) + " <= function_tolerance.";
   } else if (!ceres_tests_apply && row.iteration > 0 &&
              row.primal_infeasibility <= primal &&
              last_complementarity_ <= primal &&
-             StepMeetsFunctionTolerance(last_step_, previous, scaled_cost,
-                                        options_.function_tolerance)) {
-    const double relative = previous == 0.0 ? 0.0 : change / std::abs(previous);
+             StepMeetsFunctionToleranceWithConstraints(
+                 last_step_, previous, scaled_cost,
+                 options_.function_tolerance)) {
     message = "Function tolerance reached with the constraints met: |cost "
               "change| / |cost| = " +
-              Format(relative) + " <= function_tolerance, " +
+              Format(relative_change) + " <= function_tolerance, " +
               ResidualsText() + ".";
   } else if (ceres_tests_apply && full_step && row.regularization == 0.0 &&
              options_.parameter_tolerance > 0.0 &&

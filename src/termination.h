@@ -34,15 +34,22 @@ struct IterateReport {
 };
 
 // Ceres's function-tolerance test, for the accepted step that took the
-// (scaled) cost from cost_before to cost_after: a full, unregularised step
-// that changed the cost, and the merit, by at most function_tolerance of
-// cost_before, while the Newton model (half the merit's slope) predicted
-// no more. A cost that barely moved while the model promised more is a
-// flat region or a poor model, not a minimum; a step the inertia
-// correction shortened predicts less than the Newton step would. False
-// when function_tolerance is 0.
+// (scaled) cost from cost_before to cost_after: a full step that changed
+// the cost by at most function_tolerance of cost_before, while the Newton
+// model (half the merit's slope) predicted no more. A cost that barely
+// moved while the model promised more is a flat region or a poor model,
+// not a minimum. False when function_tolerance is 0.
 bool StepMeetsFunctionTolerance(const StepInfo& step, double cost_before,
                                 double cost_after, double function_tolerance);
+
+// The same test where augmented-Lagrangian rows make the merit differ from
+// the cost: the step must also be unregularised (one the inertia
+// correction shortened predicts less than the Newton step would) and
+// change the merit by no more than the cost.
+bool StepMeetsFunctionToleranceWithConstraints(const StepInfo& step,
+                                               double cost_before,
+                                               double cost_after,
+                                               double function_tolerance);
 
 class Termination {
  public:
@@ -65,7 +72,8 @@ class Termination {
   // of it (and the Newton model predicted no more), or, unregularised,
   // moved x by at most (‖x‖∞ + parameter_tolerance) parameter_tolerance;
   // with augmented-Lagrangian rows, when the iterate meets primal_tolerance
-  // and its step passes StepMeetsFunctionTolerance (the constraints are
+  // and its step passes StepMeetsFunctionToleranceWithConstraints (the
+  // constraints are
   // met, and the objective is as stationary as ceres::Solve asks of an
   // unconstrained one); or when the steps have stopped moving x beyond
   // rounding for kRoundingLevelIterations iterations and the KKT residuals
