@@ -8,6 +8,10 @@
 
 namespace proxnlp::internal {
 
+double RoundingSlack(double phi) {
+  return 10.0 * std::numeric_limits<double>::epsilon() * std::abs(phi);
+}
+
 LineSearchResult ArmijoBacktracking(const LineSearchOptions& options,
                                     double phi0, double dphi0,
                                     double reference_value,
@@ -15,8 +19,7 @@ LineSearchResult ArmijoBacktracking(const LineSearchOptions& options,
                                     FunctionRef<bool()> bend) {
   LineSearchResult result;
   const double reference = std::max(phi0, reference_value);
-  const double rounding_slack =
-      10.0 * std::numeric_limits<double>::epsilon() * std::abs(phi0);
+  const double rounding_slack = RoundingSlack(phi0);
   double alpha = 1.0;
   double previous_alpha = -1.0, previous_phi = 0.0;
   int bends = 0;

@@ -24,6 +24,10 @@ struct LineSearchResult {
   int num_evaluations = 0;
 };
 
+// The rounding error of a merit value φ: 10 ε |φ|. A change smaller than
+// this is no change.
+double RoundingSlack(double phi);
+
 // Finds α with φ(α) ≤ φ_ref + c1 α φ'(0) + slack, φ_ref = max(φ(0),
 // reference_value), trying α = 1 first and
 // backtracking by safeguarded quadratic (first) and cubic (later)
@@ -31,7 +35,7 @@ struct LineSearchResult {
 // safeguard the model is not trusted and the step is multiplied by
 // max_contraction instead. `phi` returns +∞ (or any non-finite value) where the
 // trial point cannot be evaluated; such a trial is never accepted. The slack,
-// 10 ε |φ(0)|, accepts steps whose decrease is below the rounding error of φ
+// RoundingSlack(φ(0)), accepts steps whose decrease is below the rounding error of φ
 // itself. A direction that is not a descent direction (φ'(0) ≥ 0) takes the
 // first finite trial. Below min_step_size the first finite trial is taken:
 // the merit is then flat to rounding along the direction. A reference value

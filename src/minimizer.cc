@@ -14,7 +14,9 @@
 #include "inf_norm.h"
 #include "infeasibility_detector.h"
 #include "kkt_residuals.h"
+#include "line_search.h"
 #include "merit_function.h"
+#include "merit_watchdog.h"
 #include "newton_step.h"
 #include "quasi_newton.h"
 #include "robust_loss_hessian.h"
@@ -42,6 +44,9 @@ constexpr int kMaxHopelessRetreats = 3;
 // multipliers may be updated again at once); the cap keeps μ = μ_min from
 // looping.
 constexpr int kMaxOuterUpdatesPerIteration = 8;
+// Without constraint rows, the steps after a rise of the cost that may
+// bring it below its value before the rise (merit_watchdog.h).
+constexpr int kWatchedStepsAfterARise = 2;
 
 std::string FormatViolation(double value) {
   char buffer[32];
@@ -67,7 +72,8 @@ class PdalMinimizer {
         search_(options.step_search, evaluator, merit_),
         termination_(options.termination, start_time),
         infeasibility_(options.infeasibility),
-        stall_(options.outer_loop.max_num_stalled_inner_iterations) {
+        stall_(options.outer_loop.max_num_stalled_inner_iterations),
+        watchdog_(m_ == 0 ? kWatchedStepsAfterARise : 0) {
     SizeWorkspaces(kkt);
   }
 
@@ -125,6 +131,7 @@ class PdalMinimizer {
   Termination termination_;
   InfeasibilityDetector infeasibility_;
   SubproblemStall stall_;
+  MeritWatchdog watchdog_;
   std::unique_ptr<BclOuterLoop> outer_;
   std::unique_ptr<QuasiNewtonModel> quasi_newton_;
   Iterate iterate_;
@@ -375,6 +382,7 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
     report.cost = Objective(evaluator_->cost(), c);
     report.merit = merit_.Value(subproblem, evaluator_->cost(), c,
                                 iterate_.lambda, iterate_.x);
+    double merit = report.merit;
     report.violation = user_violation;
     report.kkt = certificate.residuals;
     report.mu = subproblem.mu;
@@ -411,6 +419,25 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
       }
     }
 
+    // A rise of the cost that the steps since have not undone: back to the
+    // point before it, and monotone from there.
+    if (watchdog_.Check(merit) == MeritWatchdog::Verdict::kReturn) {
+      iterate_.x = watchdog_.saved_x();
+      iterate_.lambda = watchdog_.saved_lambda();
+      if (!Evaluate(&error)) {
+        termination_.Fail(
+            "Derivative evaluation failed at an iterate it had succeeded at "
+            "before: " +
+            error);
+        break;
+      }
+      search_.UseMonotoneTest();
+      merit_.Shift(subproblem, evaluator_->constraints(), &iterate_.shifted);
+      merit = merit_.Value(subproblem, evaluator_->cost(),
+                           evaluator_->constraints(), iterate_.lambda,
+                           iterate_.x);
+    }
+
     // The outer loop, then the Newton step of the subproblem.
     if (!UpdateSubproblem(
             c, violation,
@@ -439,6 +466,10 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
       break;
     }
     newton_.UpdateRegularizationFloor(step);
+    // A rise beyond rounding: the monotone test accepts the ones below it.
+    if (step.merit_decrease < -RoundingSlack(merit)) {
+      watchdog_.Watch(iterate_.x, iterate_.lambda, merit);
+    }
     if (quasi_newton_) {
       gradient_old_ = evaluator_->gradient();
       jacobian_old_ = evaluator_->jacobian();

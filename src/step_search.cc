@@ -173,13 +173,12 @@ bool StepSearch::Search(const NewtonStep& newton, const Subproblem& subproblem,
   };
   // Nonmonotone test (Grippo, Lampariello and Lucidi): compare with the
   // largest merit of the last few iterations of this subproblem, so that
-  // full Newton steps along curved constraints are not cut short. Without
-  // any constraint row there is no such constraint, the merit is the cost,
-  // and the test is monotone, as ceres::Solve's is by default: an increase
-  // accepted there took a Huber bundle adjustment into a region of
-  // cut steps (docs/algorithm.md, tuning history).
+  // full Newton steps along curved constraints, or across a far start's
+  // bad region, are not cut short. Without constraint rows the minimizer
+  // watches each rise (merit_watchdog.h) and may switch to the monotone
+  // test.
   double reference = -std::numeric_limits<double>::infinity();
-  if (!monotone_ && c.size() > 0) {
+  if (!monotone_) {
     for (int k = 0; k < num_recent_merits_; ++k) {
       reference = std::max(reference, recent_merits_[k]);
     }

@@ -49,6 +49,10 @@ class StepSearch {
                const Vector& dlambda, StepInfo* step, Vector* x, Vector* lambda,
                std::string* error);
 
+  // The rest of the solve (until the next subproblem) uses the monotone
+  // test.
+  void UseMonotoneTest() { monotone_ = true; }
+
   int num_evaluations() const { return num_evaluations_; }
 
  private:

@@ -22,6 +22,8 @@
 namespace proxnlp {
 namespace {
 
+using testing::BrownDennis;
+using testing::kBrownDennisStart;
 using testing::Rope;
 using testing::RopeConstraints;
 
@@ -192,27 +194,15 @@ TEST(ExactHessianObjectiveTerm, PlainObjectiveTermConvergesAsAutoDiff) {
   EXPECT_NEAR(plain.final_cost, testing::kHs71OptimalCost, 1e-6);
 }
 
-// Brown and Dennis's function (MGH 16): 20 residuals that stay large at the
-// solution, where Gauss–Newton crawls. A plain ceres::AutoDiffCostFunction
-// residual block is Gauss–Newton under EXACT by default, and gets the full
-// second-order term with expert.finite_difference_residual_hessians, which
-// then converges like AutoDiffFunction's exact one.
-struct BrownDennis {
-  template <typename T>
-  bool operator()(const T* x, T* r) const {
-    for (int i = 0; i < 20; ++i) {
-      const double t = (i + 1) / 5.0;
-      const T a = x[0] + t * x[1] - std::exp(t);
-      const T b = x[2] + x[3] * std::sin(t) - std::cos(t);
-      r[i] = a * a + b * b;
-    }
-    return true;
-  }
-};
-
+// Brown and Dennis's function (test_problems.h): a plain
+// ceres::AutoDiffCostFunction residual block is Gauss–Newton under EXACT by
+// default, and gets the full second-order term with
+// expert.finite_difference_residual_hessians, which then converges like
+// AutoDiffFunction's exact one.
 TEST(ExactHessianResidualBlocks, FiniteDifferencesOnlyWhenAsked) {
   auto solve = [](bool plain, bool differences) {
-    double x[4] = {25.0, 5.0, -5.0, -1.0};
+    double x[4] = {kBrownDennisStart[0], kBrownDennisStart[1],
+                  kBrownDennisStart[2], kBrownDennisStart[3]};
     ceres::Problem objective;
     objective.AddResidualBlock(
         plain ? static_cast<ceres::CostFunction*>(

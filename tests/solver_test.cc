@@ -346,12 +346,15 @@ struct RosenbrockResidual {
   }
 };
 
-// Without any constraint row the merit is the cost and the line search is
-// monotone, as ceres::Solve's is by default: every accepted step lowers the
-// cost. Rosenbrock's valley from the far starts is where a nonmonotone test
-// accepts increases.
-TEST(SolverTest, UnconstrainedStepsNeverRaiseTheCost) {
-  for (const double start : {-1.2, -3.0, 4.0}) {
+// Without constraint rows the merit is the cost, and a step may raise it
+// only if the steps after it bring the cost below its value before the
+// rise: within the two watched steps, or else the solve returns to the point
+// before the rise and steps from there with the monotone test (one row
+// later). Far starts of Rosenbrock's valley take such rises.
+TEST(SolverTest, UnconstrainedRisesAreUndoneWithinTheWatchedSteps) {
+  constexpr int kWatchedSteps = 2;
+  int num_rises = 0;
+  for (const double start : {-1.2, -3.0, 4.0, 30.0, -50.0}) {
     SCOPED_TRACE(start);
     double x[2] = {start, 1.0};
     Problem problem;
@@ -365,11 +368,59 @@ TEST(SolverTest, UnconstrainedStepsNeverRaiseTheCost) {
         << summary.FullReport();
     EXPECT_NEAR(x[0], 1.0, 1e-8);
     EXPECT_NEAR(x[1], 1.0, 1e-8);
-    for (size_t i = 1; i < summary.iterations.size(); ++i) {
-      EXPECT_LE(summary.iterations[i].cost, summary.iterations[i - 1].cost)
-          << "iteration " << i;
+    const auto& rows = summary.iterations;
+    for (size_t i = 1; i < rows.size(); ++i) {
+      if (rows[i].cost <= rows[i - 1].cost) continue;
+      ++num_rises;
+      const size_t last = std::min(rows.size() - 1, i + kWatchedSteps + 1);
+      double lowest = rows[i].cost;
+      for (size_t j = i + 1; j <= last; ++j) {
+        lowest = std::min(lowest, rows[j].cost);
+      }
+      EXPECT_LT(lowest, rows[i - 1].cost) << "rise at iteration " << i;
     }
   }
+  EXPECT_GT(num_rises, 0);
+}
+
+// Gauss–Newton on Brown and Dennis's function takes full steps that raise
+// the cost; one that the two watched steps after it do not undo is returned
+// from: the next row lies below the row before the rise, and from there on
+// the cost never rises.
+TEST(SolverTest, AnUnconstrainedRiseNotUndoneIsReturnedFrom) {
+  constexpr int kWatchedSteps = 2;
+  double x[4] = {testing::kBrownDennisStart[0], testing::kBrownDennisStart[1],
+                 testing::kBrownDennisStart[2], testing::kBrownDennisStart[3]};
+  ceres::Problem objective;
+  objective.AddResidualBlock(
+      new ceres::AutoDiffCostFunction<testing::BrownDennis, 20, 4>(
+          new testing::BrownDennis),
+      nullptr, x);
+  Problem problem(&objective);
+  Solver::Options options;
+  options.max_num_iterations = 60;
+  Solver::Summary summary;
+  Solve(options, &problem, &summary);
+  ASSERT_TRUE(summary.IsSolutionUsable()) << summary.FullReport();
+  const auto& rows = summary.iterations;
+  size_t returned_at = 0;
+  for (size_t i = 1; i + kWatchedSteps + 1 < rows.size(); ++i) {
+    if (rows[i].cost <= rows[i - 1].cost) continue;
+    const double before = rows[i - 1].cost;
+    bool undone = false;
+    for (int k = 1; k <= kWatchedSteps; ++k) {
+      undone = undone || rows[i + k].cost < before;
+    }
+    if (undone) continue;
+    EXPECT_LT(rows[i + kWatchedSteps + 1].cost, before) << "rise at " << i;
+    returned_at = i + kWatchedSteps + 1;
+    break;
+  }
+  ASSERT_GT(returned_at, 0u) << "no rise was returned from";
+  for (size_t i = returned_at + 1; i < rows.size(); ++i) {
+    EXPECT_LE(rows[i].cost, rows[i - 1].cost) << "iteration " << i;
+  }
+  EXPECT_LE(summary.final_cost, rows[returned_at].cost);
 }
 
 // With x1 ≤ 0.5 the minimum is on the bound: for fixed x1 the best x2 is x1²,

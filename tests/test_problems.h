@@ -6,6 +6,7 @@
 #define PROXNLP_TESTS_TEST_PROBLEMS_H_
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "Eigen/Core"
@@ -100,6 +101,26 @@ struct Hs71 {
   ConstraintBlockId inequality = nullptr;
   ConstraintBlockId equality = nullptr;
   ConstraintBlockId bounds = nullptr;
+};
+
+// --- Brown and Dennis -------------------------------------------------------
+//
+// Brown and Dennis's function (MGH 16) from its standard start: 20 residuals
+// that stay large at the solution, where Gauss–Newton crawls and its full
+// steps raise the cost.
+inline constexpr double kBrownDennisStart[4] = {25.0, 5.0, -5.0, -1.0};
+
+struct BrownDennis {
+  template <typename T>
+  bool operator()(const T* x, T* r) const {
+    for (int i = 0; i < 20; ++i) {
+      const double t = (i + 1) / 5.0;
+      const T a = x[0] + t * x[1] - std::exp(t);
+      const T b = x[2] + x[3] * std::sin(t) - std::cos(t);
+      r[i] = a * a + b * b;
+    }
+    return true;
+  }
 };
 
 // --- Relative pose -----------------------------------------------------------
