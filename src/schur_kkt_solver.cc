@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -53,6 +54,47 @@ SmallCholesky FactorSmallBlock(double tolerance, MatrixMap* a) {
     }
   }
   return result;
+}
+
+// The elimination's kernels, on an eliminated block of size s (3 for a
+// point) and the N columns of its neighbours, held as V = S_Ce (N × s,
+// column-major, the blocks S_ce stacked as store_ holds them). Eigen's
+// dynamic-size triangular solve and product pack blocks this small for
+// their blocked kernels, which costs more than the arithmetic; here every
+// inner loop is an axpy along a contiguous column of V.
+
+// V ← V L⁻ᵀ for the s×s lower-triangular factor L: V's rows are the
+// columns of W = L⁻¹ S_eC, so that S_CE S_EE⁻¹ S_EC = V Vᵀ.
+void SolveTransposedFactorFromTheRight(const MatrixMap& l, MatrixMap* v) {
+  const int s = static_cast<int>(l.rows());
+  const std::ptrdiff_t n = v->rows();
+  for (int k = 0; k < s; ++k) {
+    double* column = v->data() + k * n;
+    for (int p = 0; p < k; ++p) {
+      const double l_kp = l(k, p);
+      const double* previous = v->data() + p * n;
+      for (std::ptrdiff_t r = 0; r < n; ++r) column[r] -= l_kp * previous[r];
+    }
+    const double inverse = 1.0 / l(k, k);
+    for (std::ptrdiff_t r = 0; r < n; ++r) column[r] *= inverse;
+  }
+}
+
+// target −= V(a..a+rows, :) V(b..b+cols, :)ᵀ, target rows × cols and
+// column-major.
+void SubtractRowProducts(const MatrixMap& v, int a, int rows, int b, int cols,
+                         double* target) {
+  const int s = static_cast<int>(v.cols());
+  const std::ptrdiff_t n = v.rows();
+  for (int j = 0; j < cols; ++j) {
+    double* out = target + static_cast<std::ptrdiff_t>(j) * rows;
+    for (int k = 0; k < s; ++k) {
+      const double* column = v.data() + k * n;
+      const double scale = column[b + j];
+      const double* left = column + a;
+      for (int i = 0; i < rows; ++i) out[i] -= scale * left[i];
+    }
+  }
 }
 
 // K(δ) through S(δ) by Schur elimination: the driver's hooks.
@@ -137,31 +179,28 @@ class SchurSystemSolver final : public KktSolverBase {
               "/ μ is not positive definite";
           return Inertia::kWrong;
       }
-      // W = L⁻¹ [S_c₁e … S_cₖe]ᵀ, then R(cᵢ, cⱼ) −= Wᵢᵀ Wⱼ.
-      MatrixMap w(work_.data(), s, block.neighbor_columns);
-      int column = 0;
+      // V = [S_c₁e; …; S_cₖe] L⁻ᵀ, then R(cᵢ, cⱼ) −= Vᵢ Vⱼᵀ.
+      MatrixMap v(work_.data(), block.neighbor_columns, s);
+      int row = 0;
       for (int i = block.neighbor_begin; i < block.neighbor_end; ++i) {
         const Neighbor& neighbor = neighbors_[i];
-        w.middleCols(column, neighbor.size) =
-            ConstMatrixMap(store_.data() + neighbor.offset, neighbor.size, s)
-                .transpose();
-        column += neighbor.size;
+        v.middleRows(row, neighbor.size) =
+            ConstMatrixMap(store_.data() + neighbor.offset, neighbor.size, s);
+        row += neighbor.size;
       }
-      factor.triangularView<Eigen::Lower>().solveInPlace(w);
+      SolveTransposedFactorFromTheRight(factor, &v);
       int pair = block.pair_begin;
-      int column_i = 0;
+      int row_i = 0;
       for (int i = block.neighbor_begin; i < block.neighbor_end; ++i) {
         const int size_i = neighbors_[i].size;
-        int column_j = 0;
+        int row_j = 0;
         for (int j = block.neighbor_begin; j <= i; ++j) {
           const int size_j = neighbors_[j].size;
-          MatrixMap target(reduced_values_.data() + pair_offsets_[pair++],
-                           size_i, size_j);
-          target.noalias() -= w.middleCols(column_i, size_i).transpose() *
-                              w.middleCols(column_j, size_j);
-          column_j += size_j;
+          SubtractRowProducts(v, row_i, size_i, row_j, size_j,
+                              reduced_values_.data() + pair_offsets_[pair++]);
+          row_j += size_j;
         }
-        column_i += size_i;
+        row_i += size_i;
       }
     }
     if (num_reduced_ > 0) {
