@@ -1,5 +1,6 @@
 #include "kkt_solver_base.h"
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -8,34 +9,29 @@
 namespace proxnlp::internal {
 
 SparsityPattern::SparsityPattern(const SparseMatrix& matrix)
-    : rows_(static_cast<int>(matrix.rows())),
-      cols_(static_cast<int>(matrix.cols())) {
-  column_starts_.reserve(cols_ + 1);
-  row_indices_.reserve(matrix.nonZeros());
-  for (int j = 0; j < cols_; ++j) {
-    column_starts_.push_back(static_cast<int>(row_indices_.size()));
+    : rows_(matrix.rows()),
+      cols_(matrix.cols()),
+      num_entries_(matrix.nonZeros()),
+      hash_(Hash(matrix)) {}
+
+std::uint64_t SparsityPattern::Hash(const SparseMatrix& matrix) {
+  // FNV-1a over 64-bit words (column << 32 | row): order-sensitive, so
+  // that moving an entry to another row or column changes it.
+  constexpr std::uint64_t kPrime = 0x100000001b3ull;
+  std::uint64_t hash = 0xcbf29ce484222325ull;
+  for (Eigen::Index j = 0; j < matrix.outerSize(); ++j) {
     for (SparseMatrix::InnerIterator it(matrix, j); it; ++it) {
-      row_indices_.push_back(static_cast<int>(it.row()));
+      const std::uint64_t word = (static_cast<std::uint64_t>(j) << 32) |
+                                 static_cast<std::uint32_t>(it.row());
+      hash = (hash ^ word) * kPrime;
     }
   }
-  column_starts_.push_back(static_cast<int>(row_indices_.size()));
+  return hash;
 }
 
 bool SparsityPattern::Matches(const SparseMatrix& matrix) const {
-  if (matrix.rows() != rows_ || matrix.cols() != cols_ ||
-      matrix.nonZeros() != static_cast<Eigen::Index>(row_indices_.size())) {
-    return false;
-  }
-  for (int j = 0; j < cols_; ++j) {
-    int k = column_starts_[j];
-    for (SparseMatrix::InnerIterator it(matrix, j); it; ++it, ++k) {
-      if (k >= column_starts_[j + 1] || it.row() != row_indices_[k]) {
-        return false;
-      }
-    }
-    if (k != column_starts_[j + 1]) return false;
-  }
-  return true;
+  return matrix.rows() == rows_ && matrix.cols() == cols_ &&
+         matrix.nonZeros() == num_entries_ && Hash(matrix) == hash_;
 }
 
 KktSolverBase::KktSolverBase(const KktSolverOptions& options,

@@ -23,6 +23,7 @@
 #ifndef PROXNLP_SRC_KKT_SOLVER_BASE_H_
 #define PROXNLP_SRC_KKT_SOLVER_BASE_H_
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -31,20 +32,24 @@
 
 namespace proxnlp::internal {
 
-// A copy of a sparse matrix's pattern (sizes, column starts, row indices),
-// to reject a Solve whose matrices do not have the pattern a solver was
-// created for: the solvers' value maps and symbolic factorisations depend
-// on it.
+// A fingerprint of a sparse matrix's pattern (sizes, the number of entries
+// and a 64-bit hash of each entry's column and row, in storage order), to
+// reject a Solve whose matrices do not have the pattern a solver was created
+// for: the solvers' value maps and symbolic factorisations depend on it. A
+// copy of the pattern would be as large as the Hessian's index arrays, tens
+// of MiB on a bundle adjustment.
 class SparsityPattern {
  public:
   explicit SparsityPattern(const SparseMatrix& matrix);
   bool Matches(const SparseMatrix& matrix) const;
 
  private:
-  int rows_ = 0;
-  int cols_ = 0;
-  std::vector<int> column_starts_;  // cols_ + 1 entries
-  std::vector<int> row_indices_;
+  static std::uint64_t Hash(const SparseMatrix& matrix);
+
+  Eigen::Index rows_ = 0;
+  Eigen::Index cols_ = 0;
+  Eigen::Index num_entries_ = 0;
+  std::uint64_t hash_ = 0;
 };
 
 class KktSolverBase : public KktSolver {

@@ -141,15 +141,8 @@ class SchurSystemSolver final : public KktSolverBase {
   void AssembleValues(const SparseMatrix& hessian, const SparseMatrix& jacobian,
                       const std::vector<bool>& /*active*/,
                       double /*mu*/) override {
-    std::fill(s_values_.begin(), s_values_.end(), 0.0);
-    pattern_.Assemble(hessian, jacobian, mask(), mu(), s_values_.data());
     std::fill(store_.begin(), store_.end(), 0.0);
-    for (size_t k = 0; k < s_values_.size(); ++k) {
-      store_[first_destination_[k]] = s_values_[k];
-      if (second_destination_[k] >= 0) {
-        store_[second_destination_[k]] = s_values_[k];
-      }
-    }
+    pattern_.Assemble(hessian, jacobian, mask(), mu(), store_.data());
     any_active_ = m() > 0 && mask().maxCoeff() > 0.0;
   }
 
@@ -289,15 +282,12 @@ class SchurSystemSolver final : public KktSolverBase {
            options().condensed_acceptance_relative_tolerance * scale;
   }
 
+  // Relocated to store_: Assemble writes S there directly.
   CondensedMatrixPattern pattern_;
-  // S's values in the pattern's order, and where each goes in store_ (the
-  // second destination, or −1, mirrors an entry of a diagonal block).
-  std::vector<double> s_values_;
-  std::vector<int> first_destination_;
-  std::vector<int> second_destination_;
   // S by blocks: the eliminated diagonal blocks, the blocks S_ce, then
   // S_CC laid out as R (from reduced_begin_), each block dense and column-
-  // major; diagonal blocks hold both triangles.
+  // major. Diagonal blocks hold their lower triangle only, which is all
+  // the factorisations read.
   std::vector<double> store_;
   int reduced_begin_ = 0;
   std::vector<EliminatedBlock> eliminated_;
@@ -475,10 +465,8 @@ bool SchurSystemSolver::Initialize(std::string* error) {
   reduced_rhs_.resize(num_reduced_);
   work_.assign(std::max(1, max_work), 0.0);
 
-  // Where each entry (r, j), r ≥ j, of S goes.
-  s_values_.assign(pattern_.num_entries(), 0.0);
-  first_destination_.assign(pattern_.num_entries(), -1);
-  second_destination_.assign(pattern_.num_entries(), -1);
+  // Where each entry (r, j), r ≥ j, of S goes in store_.
+  std::vector<int> destination(pattern_.num_entries(), -1);
   for (int j = 0; j < num_columns; ++j) {
     const int bj = block_of_column[j];
     for (int p = column_starts[j]; p < column_starts[j + 1]; ++p) {
@@ -490,8 +478,7 @@ bool SchurSystemSolver::Initialize(std::string* error) {
         const int s = block.size;
         const int rl = r - block.first_column;
         const int jl = j - block.first_column;
-        first_destination_[p] = block.diagonal_offset + rl + jl * s;
-        if (rl != jl) second_destination_[p] = block.diagonal_offset + jl + rl * s;
+        destination[p] = block.diagonal_offset + rl + jl * s;
       } else if (eliminated[bj] || eliminated[br]) {
         const int e = eliminated[bj] ? j : r;
         const int c = eliminated[bj] ? r : j;
@@ -507,7 +494,7 @@ bool SchurSystemSolver::Initialize(std::string* error) {
             });
         const int cl = c - block_starts[block_of_column[c]];
         const int el = e - block.first_column;
-        first_destination_[p] = it->offset + cl + el * it->size;
+        destination[p] = it->offset + cl + el * it->size;
       } else {
         const int row_block = c_block_of_block[br];
         const int column_block = c_block_of_block[bj];
@@ -515,13 +502,11 @@ bool SchurSystemSolver::Initialize(std::string* error) {
         const int rl = r - block_starts[br];
         const int jl = j - block_starts[bj];
         const int base = block_offset(row_block, column_block);
-        first_destination_[p] = base + rl + jl * size;
-        if (row_block == column_block && rl != jl) {
-          second_destination_[p] = base + jl + rl * size;
-        }
+        destination[p] = base + rl + jl * size;
       }
     }
   }
+  pattern_.Relocate(destination);
 
   if (num_reduced_ == 0) {
     pattern_.ReleasePattern();

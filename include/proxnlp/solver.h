@@ -162,7 +162,11 @@ struct Solver {
       /// with the largest merit of this many previous iterations of the
       /// current subproblem (μ and λ_e fixed) instead of the current merit,
       /// which lets full Newton steps through curved constraints (the
-      /// Maratos effect). 0 gives the monotone Armijo test.
+      /// Maratos effect). Without constraint rows a rise of the cost is kept
+      /// only if one of the next two steps brings the cost below its value
+      /// before the rise; otherwise the solve returns to that point and is
+      /// monotone from there, as ceres::Solve's line search is by default.
+      /// 0 gives the monotone Armijo test.
       int line_search_nonmonotone_memory = 4;
       /// Second-order corrections: when the full Newton step fails the
       /// sufficient-decrease test, the line search runs along the curved
