@@ -31,10 +31,14 @@ class ProgramBuilder {
   bool Build(std::string* error) {
     std::vector<ceres::ResidualBlockId> residual_ids;
     objective_->GetResidualBlocks(&residual_ids);
+    // A FunctionBlock is large: growing the vector would move every one
+    // built so far, each time (a bundle adjustment has 10⁵ of them).
+    program_->residual_blocks.reserve(residual_ids.size());
+    std::vector<double*> blocks;
     // Variables are numbered by first appearance: residual blocks in
     // insertion order, then constraint blocks, then objective terms.
     for (size_t i = 0; i < residual_ids.size(); ++i) {
-      std::vector<double*> blocks;
+      blocks.clear();
       objective_->GetParameterBlocksForResidualBlock(residual_ids[i], &blocks);
       FunctionBlock block;
       block.kind = FunctionKind::kResidual;
