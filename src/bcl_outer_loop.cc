@@ -44,6 +44,7 @@ BclOuterLoop::Outcome BclOuterLoop::Update(const ConstraintProjector& projector,
     omega_ = std::max(omega_ * std::pow(mu, options_.omega_exponent),
                       options_.scaled_dual_tolerance);
     subproblem_.x_e = x;
+    floor_update_tried_ = false;
     // With μ fixed the multiplier iteration converges only linearly, at a
     // rate proportional to μ; shrinking μ on success too makes it
     // superlinear.
@@ -56,12 +57,23 @@ BclOuterLoop::Outcome BclOuterLoop::Update(const ConstraintProjector& projector,
     // tolerances.
     subproblem_.lambda_e = estimate;
     subproblem_.x_e = x;
+    floor_update_tried_ = false;
     return Outcome::kMultipliersUpdated;
   }
   if (mu > options_.mu_min) {
     mu = std::max(mu * options_.mu_update_factor, options_.mu_min);
     ResetTolerances();
     return Outcome::kPenaltyIncreased;
+  }
+  // A solved subproblem has c = μ(λ − λ_e): at the floor only a new λ_e
+  // moves it. Once: where the multipliers do not exist (a constraint
+  // qualification fails at the solution) such updates make them grow
+  // without end while the violation barely falls.
+  if (!floor_update_tried_) {
+    floor_update_tried_ = true;
+    subproblem_.lambda_e = estimate;
+    subproblem_.x_e = x;
+    return Outcome::kMultipliersUpdatedAtPenaltyFloor;
   }
   return Outcome::kAtPenaltyFloor;
 }

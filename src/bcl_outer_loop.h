@@ -41,7 +41,13 @@ class BclOuterLoop {
     // They did not improve: μ shrinks by mu_update_factor and the
     // tolerances are reset for it.
     kPenaltyIncreased,
-    // Nothing changed: μ is at mu_min and the constraints did not improve.
+    // μ is at mu_min and the constraints did not improve: the first-order
+    // multiplier update, the one step left, λ_e ← estimate, x_e ← x (μ and
+    // the tolerances kept). Tried once: the next outer iteration accepts
+    // its multipliers only by the tests above.
+    kMultipliersUpdatedAtPenaltyFloor,
+    // Nothing changed: μ is at mu_min, the constraints did not improve, and
+    // the multiplier update at the floor was tried since the last success.
     kAtPenaltyFloor,
   };
 
@@ -61,6 +67,9 @@ class BclOuterLoop {
   // The progress measure at the last outer iteration.
   double last_progress_ = std::numeric_limits<double>::infinity();
   int num_outer_iterations_ = 0;
+  // kMultipliersUpdatedAtPenaltyFloor was returned since the last
+  // kAccepted or kMultipliersUpdated.
+  bool floor_update_tried_ = false;
   // Update's c + μ·estimate and its prox (members, so that an update
   // allocates nothing).
   Vector shifted_;

@@ -290,6 +290,7 @@ bool PdalMinimizer::UpdateSubproblem(const Vector& c, double violation,
     switch (outer_->Update(projector_, c, estimate, iterate_.x)) {
       case BclOuterLoop::Outcome::kAccepted:
       case BclOuterLoop::Outcome::kMultipliersUpdated:
+      case BclOuterLoop::Outcome::kMultipliersUpdatedAtPenaltyFloor:
         iterate_.lambda = estimate;
         break;
       case BclOuterLoop::Outcome::kPenaltyIncreased:

@@ -113,17 +113,21 @@ TEST_F(BclOuterLoopTest, OutcomesAndWhatEachLeaves) {
   eta = 0.01 * std::pow(1e-6, 0.1);
   ExpectState(outer, 1e-6, eta, 1e-5, -0.9, 0.3);
 
-  // At the floor nothing changes.
+  // At the floor the multipliers are updated once, μ and the tolerances
+  // kept; then nothing changes until a success.
   EXPECT_EQ(outer.Update(projector, V(0.08), V(-1.1), X(0.5)),
+            Outcome::kMultipliersUpdatedAtPenaltyFloor);
+  ExpectState(outer, 1e-6, eta, 1e-5, -1.1, 0.5);
+  EXPECT_EQ(outer.Update(projector, V(0.07), V(-1.15), X(0.55)),
             Outcome::kAtPenaltyFloor);
-  ExpectState(outer, 1e-6, eta, 1e-5, -0.9, 0.3);
+  ExpectState(outer, 1e-6, eta, 1e-5, -1.1, 0.5);
 
   // A success there keeps μ at the floor.
   EXPECT_EQ(outer.Update(projector, V(0.001), V(-1.2), X(0.6)),
             Outcome::kAccepted);
   EXPECT_DOUBLE_EQ(outer.mu(), 1e-6);
   EXPECT_EQ(outer.subproblem().lambda_e, V(-1.2));
-  EXPECT_EQ(outer.num_outer_iterations(), 6);
+  EXPECT_EQ(outer.num_outer_iterations(), 7);
 }
 
 TEST_F(BclOuterLoopTest, ToleranceFloors) {
