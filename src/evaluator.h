@@ -59,6 +59,9 @@ class Evaluator {
   const Vector& constraints() const { return constraints_; }
   const SparseMatrix& jacobian() const { return jacobian_; }
   const SparseMatrix& hessian() const { return hessian_; }
+  // H for the Newton step to modify in place (newton_system.h): every
+  // EvaluateDerivatives rewrites it whole.
+  SparseMatrix* mutable_hessian() { return &hessian_; }
   // Value index of each diagonal entry of hessian().
   const std::vector<int>& hessian_diagonal() const { return diagonal_; }
 

@@ -165,7 +165,9 @@ class PdalMinimizer {
   Vector estimate_;
   Vector violation_gradient_;
   Vector filled_multipliers_;
-  // Quasi-Newton only: the previous derivatives and the secant pair.
+  // Quasi-Newton only: the Newton step's copy of the model, the previous
+  // derivatives and the secant pair.
+  SparseMatrix quasi_newton_hessian_;
   Vector gradient_old_;
   SparseMatrix jacobian_old_;
   Vector secant_s_;
@@ -448,8 +450,14 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
     const Subproblem& current = outer_->subproblem();
     Vector& dx = dx_;
     Vector& dlambda = dlambda_;
-    const SparseMatrix& model_hessian =
-        quasi_newton_ ? quasi_newton_->hessian() : evaluator_->hessian();
+    // The step modifies its H in place: the evaluator's, which the next
+    // evaluation rewrites, or a copy of the quasi-Newton model, which lives
+    // on.
+    SparseMatrix* model_hessian = evaluator_->mutable_hessian();
+    if (quasi_newton_) {
+      quasi_newton_hessian_ = quasi_newton_->hessian();
+      model_hessian = &quasi_newton_hessian_;
+    }
     if (!newton_.Compute(current, iterate_, model_hessian, &dx, &dlambda, &step,
                          &error)) {
       termination_.Fail(error);

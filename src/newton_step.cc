@@ -50,7 +50,7 @@ NewtonStep::NewtonStep(const NewtonStepOptions& options, KktSolver* kkt,
 }
 
 bool NewtonStep::Compute(const Subproblem& subproblem, const Iterate& iterate,
-                         const SparseMatrix& model_hessian, Vector* dx,
+                         SparseMatrix* model_hessian, Vector* dx,
                          Vector* dlambda, StepInfo* step,
                          std::string* failure) {
   system_.Reset(model_hessian);
@@ -148,7 +148,7 @@ bool NewtonStep::Compute(const Subproblem& subproblem, const Iterate& iterate,
 }
 
 void NewtonStep::Remask(const SparseMatrix& hessian, double regularization) {
-  system_.Reset(hessian);
+  system_.RestoreValues(hessian);
   if (regularization > 0.0) system_.AddToDiagonal(regularization);
   bounds_->FixedTangents(static_cast<int>(hessian.cols()), &fixed_tangents_);
   system_.Mask(fixed_tangents_, merit_.evaluator().jacobian());

@@ -49,11 +49,12 @@ class NewtonStep {
              const MeritFunction& merit, const std::vector<int>& diagonal,
              int num_constraints);
 
-  // Solves the Newton system at `iterate` with H = `model_hessian`. Fills
-  // (dx, dλ) and step->regularization. False, with `failure`, when the
-  // linear solver breaks down.
+  // Solves the Newton system at `iterate` with H = `*model_hessian`, which
+  // the step modifies in place (system()) and which the caller evaluates
+  // again before the next Compute. Fills (dx, dλ) and step->regularization.
+  // False, with `failure`, when the linear solver breaks down.
   bool Compute(const Subproblem& subproblem, const Iterate& iterate,
-               const Eigen::SparseMatrix<double>& model_hessian, Vector* dx,
+               Eigen::SparseMatrix<double>* model_hessian, Vector* dx,
                Vector* dlambda, StepInfo* step, std::string* failure);
 
   // With hard bounds: a step that does not descend along the projected path

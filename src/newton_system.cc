@@ -1,9 +1,18 @@
 #include "newton_system.h"
 
+#include <algorithm>
+
 namespace proxnlp::internal {
 
 void NewtonSystem::AddToDiagonal(double value) {
-  for (int index : diagonal_) hessian_.valuePtr()[index] += value;
+  double* values = hessian_->valuePtr();
+  for (int index : diagonal_) values[index] += value;
+}
+
+void NewtonSystem::RestoreValues(const SparseMatrix& values) {
+  std::copy(values.valuePtr(), values.valuePtr() + values.nonZeros(),
+            hessian_->valuePtr());
+  masked_ = false;
 }
 
 void NewtonSystem::Mask(const std::vector<bool>& fixed,
@@ -11,8 +20,8 @@ void NewtonSystem::Mask(const std::vector<bool>& fixed,
   bool any = false;
   for (bool f : fixed) any = any || f;
   if (!any) return;
-  for (int col = 0; col < hessian_.outerSize(); ++col) {
-    for (SparseMatrix::InnerIterator it(hessian_, col); it; ++it) {
+  for (int col = 0; col < hessian_->outerSize(); ++col) {
+    for (SparseMatrix::InnerIterator it(*hessian_, col); it; ++it) {
       if (fixed[it.row()] || fixed[col]) {
         it.valueRef() = it.row() == col ? 1.0 : 0.0;
       }

@@ -1,8 +1,10 @@
-// The pdAL Newton system at an iterate: the working copy of the Hessian
-// model H that the step modifies (proximal weight, regularization floor
-// and step-limit δ on its diagonal, the binding coordinates masked), the
-// Jacobian with those coordinates' columns zeroed, and the right-hand
-// sides. The evaluator's H is only read.
+// The pdAL Newton system at an iterate: the Hessian model H that the step
+// modifies (proximal weight, regularization floor and step-limit δ on its
+// diagonal, the binding coordinates masked), the Jacobian with those
+// coordinates' columns zeroed, and the right-hand sides. H is modified in
+// place (the evaluator's, which its next derivative evaluation rewrites
+// whole), so that a step does not copy an H-sized matrix: tens of MiB on a
+// bundle adjustment.
 
 #ifndef PROXNLP_SRC_NEWTON_SYSTEM_H_
 #define PROXNLP_SRC_NEWTON_SYSTEM_H_
@@ -24,15 +26,19 @@ class NewtonSystem {
   explicit NewtonSystem(const std::vector<int>& diagonal)
       : diagonal_(diagonal) {}
 
-  // H ← the model (same pattern every time), unmasked.
   // Gives the masked Jacobian its storage (a copy of `jacobian`'s pattern)
   // before the first Mask, so that masking allocates nothing.
   void ReserveMask(const SparseMatrix& jacobian) { masked_jacobian_ = jacobian; }
 
-  void Reset(const SparseMatrix& model_hessian) {
+  // H ← *model_hessian, unmasked, modified in place from now on: the
+  // caller gives it up until it evaluates H again.
+  void Reset(SparseMatrix* model_hessian) {
     hessian_ = model_hessian;
     masked_ = false;
   }
+  // H's values ← `values`'s, which has H's pattern (an earlier state of
+  // H kept by the caller), unmasked.
+  void RestoreValues(const SparseMatrix& values);
   // Adds `value` to every diagonal entry of H.
   void AddToDiagonal(double value);
   // Replaces the rows and columns of H of the `fixed` tangent coordinates by
@@ -40,7 +46,7 @@ class NewtonSystem {
   // Nothing is masked when none is fixed.
   void Mask(const std::vector<bool>& fixed, const SparseMatrix& jacobian);
 
-  const SparseMatrix& hessian() const { return hessian_; }
+  const SparseMatrix& hessian() const { return *hessian_; }
   // J as the Newton system sees it: masked after Mask, else `jacobian`.
   const SparseMatrix& jacobian(const SparseMatrix& jacobian) const {
     return masked_ ? masked_jacobian_ : jacobian;
@@ -48,7 +54,7 @@ class NewtonSystem {
 
  private:
   const std::vector<int> diagonal_;
-  SparseMatrix hessian_;
+  SparseMatrix* hessian_ = nullptr;
   SparseMatrix masked_jacobian_;
   bool masked_ = false;
 };

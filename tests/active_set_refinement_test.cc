@@ -34,8 +34,8 @@ class ActiveSetRefinementTest : public ::testing::Test {
     ASSERT_FALSE(iterate_.shifted.active[0]);
     std::string failure;
     ASSERT_TRUE(newton_->Compute(subproblem_, iterate_,
-                                 test_.evaluator().hessian(), &dx_, &dlambda_,
-                                 &step_, &failure))
+                                 test_.evaluator().mutable_hessian(), &dx_,
+                                 &dlambda_, &step_, &failure))
         << failure;
   }
 

@@ -59,8 +59,8 @@ class NewtonStepTest : public ::testing::Test {
   void Compute() {
     std::string failure;
     ASSERT_TRUE(newton_->Compute(subproblem_, iterate_,
-                                 test_.evaluator().hessian(), &dx_, &dlambda_,
-                                 &step_, &failure))
+                                 test_.evaluator().mutable_hessian(), &dx_,
+                                 &dlambda_, &step_, &failure))
         << failure;
   }
 

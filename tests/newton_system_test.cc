@@ -42,26 +42,27 @@ class NewtonSystemTest : public ::testing::Test {
   std::vector<int> diagonal_;
 };
 
-TEST_F(NewtonSystemTest, AddToDiagonalChangesOnlyTheCopysDiagonal) {
+TEST_F(NewtonSystemTest, AddToDiagonalChangesTheModelsDiagonalInPlace) {
   const MatrixXd original = MatrixXd(hessian_);
+  const SparseMatrix saved = hessian_;
   NewtonSystem system(diagonal_);
-  system.Reset(hessian_);
+  system.Reset(&hessian_);
   system.AddToDiagonal(0.5);
   system.AddToDiagonal(0.25);
-  EXPECT_EQ(MatrixXd(system.hessian()),
-            original + 0.75 * MatrixXd::Identity(3, 3));
-  EXPECT_EQ(system.hessian().nonZeros(), hessian_.nonZeros());
-  EXPECT_EQ(MatrixXd(hessian_), original);
-  // Reset starts again from the model.
-  system.Reset(hessian_);
+  EXPECT_EQ(&system.hessian(), &hessian_);
+  EXPECT_EQ(MatrixXd(hessian_), original + 0.75 * MatrixXd::Identity(3, 3));
+  EXPECT_EQ(hessian_.nonZeros(), saved.nonZeros());
+  // RestoreValues starts again from a kept state.
+  system.RestoreValues(saved);
   EXPECT_EQ(MatrixXd(system.hessian()), original);
 }
 
 TEST_F(NewtonSystemTest, MaskReplacesFixedRowsAndColumnsByTheIdentity) {
   const MatrixXd original_h = MatrixXd(hessian_);
   const MatrixXd original_j = MatrixXd(jacobian_);
+  const SparseMatrix saved = hessian_;
   NewtonSystem system(diagonal_);
-  system.Reset(hessian_);
+  system.Reset(&hessian_);
   system.AddToDiagonal(1.0);
   system.Mask({false, true, false}, jacobian_);
   MatrixXd expected_h(3, 3);
@@ -70,20 +71,20 @@ TEST_F(NewtonSystemTest, MaskReplacesFixedRowsAndColumnsByTheIdentity) {
   MatrixXd expected_j(2, 3);
   expected_j << 1, 0, 0, 0, 0, 4;
   EXPECT_EQ(MatrixXd(system.jacobian(jacobian_)), expected_j);
-  // The sources are untouched.
-  EXPECT_EQ(MatrixXd(hessian_), original_h);
+  // J is masked in a copy; H, the model, in place.
   EXPECT_EQ(MatrixXd(jacobian_), original_j);
-  // After Reset the system is unmasked again.
-  system.Reset(hessian_);
+  // After RestoreValues the system is unmasked again.
+  system.RestoreValues(saved);
   EXPECT_EQ(&system.jacobian(jacobian_), &jacobian_);
   EXPECT_EQ(MatrixXd(system.hessian()), original_h);
 }
 
 TEST_F(NewtonSystemTest, MaskWithNothingFixedChangesNothing) {
+  const MatrixXd original = MatrixXd(hessian_);
   NewtonSystem system(diagonal_);
-  system.Reset(hessian_);
+  system.Reset(&hessian_);
   system.Mask({false, false, false}, jacobian_);
-  EXPECT_EQ(MatrixXd(system.hessian()), MatrixXd(hessian_));
+  EXPECT_EQ(MatrixXd(system.hessian()), original);
   EXPECT_EQ(&system.jacobian(jacobian_), &jacobian_);
 }
 

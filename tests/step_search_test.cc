@@ -41,8 +41,8 @@ class StepAtIterate {
     c_ = test->evaluator().constraints();
     std::string failure;
     EXPECT_TRUE(newton_.Compute(subproblem, iterate_,
-                                test->evaluator().hessian(), &dx_, &dlambda_,
-                                &step_, &failure))
+                                test->evaluator().mutable_hessian(), &dx_,
+                                &dlambda_, &step_, &failure))
         << failure;
     merit0_ = test->merit().Value(subproblem, test->evaluator().cost(), c_,
                                   lambda, iterate_.x);
