@@ -5,8 +5,6 @@ namespace proxnlp::internal {
 void MeritWatchdog::Watch(const Vector& x, const Vector& lambda,
                           double merit) {
   if (!enabled() || watching()) return;
-  // Assignments into vectors of the same size after the first watch: a
-  // watched iteration allocates nothing.
   saved_x_ = x;
   saved_lambda_ = lambda;
   saved_merit_ = merit;

@@ -33,9 +33,15 @@ class MeritWatchdog {
   };
 
   // max_watched_steps: the steps after the rise that may bring the merit
-  // below its value before it. 0 disables the watchdog.
-  explicit MeritWatchdog(int max_watched_steps)
-      : max_watched_steps_(max_watched_steps) {}
+  // below its value before it. 0 disables the watchdog. The saved point
+  // gets its sizes (ambient x, λ) here, so that a watch allocates nothing.
+  MeritWatchdog(int max_watched_steps, int num_ambient, int num_constraints)
+      : max_watched_steps_(max_watched_steps) {
+    if (enabled()) {
+      saved_x_.resize(num_ambient);
+      saved_lambda_.resize(num_constraints);
+    }
+  }
 
   bool enabled() const { return max_watched_steps_ > 0; }
   bool watching() const { return remaining_ > 0; }

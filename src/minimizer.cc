@@ -73,7 +73,8 @@ class PdalMinimizer {
         termination_(options.termination, start_time),
         infeasibility_(options.infeasibility),
         stall_(options.outer_loop.max_num_stalled_inner_iterations),
-        watchdog_(m_ == 0 ? kWatchedStepsAfterARise : 0) {
+        watchdog_(m_ == 0 ? kWatchedStepsAfterARise : 0, program.num_ambient,
+                  m_) {
     SizeWorkspaces(kkt);
   }
 

@@ -13,7 +13,7 @@ using Vector = Eigen::VectorXd;
 using Verdict = MeritWatchdog::Verdict;
 
 TEST(MeritWatchdogTest, DisabledByZero) {
-  MeritWatchdog watchdog(0);
+  MeritWatchdog watchdog(0, 2, 0);
   EXPECT_FALSE(watchdog.enabled());
   watchdog.Watch(Vector::Ones(2), Vector(), 1.0);
   EXPECT_FALSE(watchdog.watching());
@@ -21,7 +21,7 @@ TEST(MeritWatchdogTest, DisabledByZero) {
 }
 
 TEST(MeritWatchdogTest, ARiseUndoneWithinTheWatchedStepsIsKept) {
-  MeritWatchdog watchdog(2);
+  MeritWatchdog watchdog(2, 2, 0);
   watchdog.Watch(Vector::Constant(2, 3.0), Vector(), 10.0);
   EXPECT_EQ(watchdog.Check(15.0), Verdict::kWatching);  // the raised iterate
   EXPECT_EQ(watchdog.Check(12.0), Verdict::kWatching);  // one step later
@@ -31,7 +31,7 @@ TEST(MeritWatchdogTest, ARiseUndoneWithinTheWatchedStepsIsKept) {
 }
 
 TEST(MeritWatchdogTest, ARiseNotUndoneReturnsToTheSavedPoint) {
-  MeritWatchdog watchdog(2);
+  MeritWatchdog watchdog(2, 2, 1);
   const Vector x = (Vector(2) << 1.0, -2.0).finished();
   const Vector lambda = (Vector(1) << 0.5).finished();
   watchdog.Watch(x, lambda, 10.0);
@@ -44,7 +44,7 @@ TEST(MeritWatchdogTest, ARiseNotUndoneReturnsToTheSavedPoint) {
 }
 
 TEST(MeritWatchdogTest, ARiseWhileWatchingKeepsTheFirstSavedPoint) {
-  MeritWatchdog watchdog(1);
+  MeritWatchdog watchdog(1, 1, 0);
   watchdog.Watch(Vector::Constant(1, 1.0), Vector(), 10.0);
   EXPECT_EQ(watchdog.Check(15.0), Verdict::kWatching);
   // The watched step rose again: the point before the first rise stays.
@@ -54,7 +54,7 @@ TEST(MeritWatchdogTest, ARiseWhileWatchingKeepsTheFirstSavedPoint) {
 }
 
 TEST(MeritWatchdogTest, ANewRiseAfterAVerdictIsWatchedAgain) {
-  MeritWatchdog watchdog(1);
+  MeritWatchdog watchdog(1, 1, 0);
   watchdog.Watch(Vector::Constant(1, 1.0), Vector(), 10.0);
   EXPECT_EQ(watchdog.Check(11.0), Verdict::kWatching);
   EXPECT_EQ(watchdog.Check(8.0), Verdict::kKept);
