@@ -269,19 +269,12 @@ TEST_F(PerIterationAllocationTest, AChainWithALossAllocatesNothing) {
 TEST_F(PerIterationAllocationTest, AnUnconstrainedReturnAllocatesNothing) {
   for (const LinearSolverType type : kAllocationFreeSolvers) {
     SCOPED_TRACE(ToString(type));
-    double x[4] = {testing::kBrownDennisStart[0], testing::kBrownDennisStart[1],
-                   testing::kBrownDennisStart[2], testing::kBrownDennisStart[3]};
-    ceres::Problem ceres_problem;
-    ceres_problem.AddResidualBlock(
-        new ceres::AutoDiffCostFunction<testing::BrownDennis, 20, 4>(
-            new testing::BrownDennis),
-        nullptr, x);
-    Problem problem(&ceres_problem);
+    testing::BrownDennisGaussNewton brown_dennis;
     Solver::Options options;
     options.linear_solver_type = type;
     options.max_num_iterations = 30;
     Solver::Summary summary;
-    const long allocations = CountedSolve(options, &problem, &summary);
+    const long allocations = CountedSolve(options, &brown_dennis.problem, &summary);
     ASSERT_TRUE(summary.IsSolutionUsable()) << summary.message;
     ASSERT_GE(counted_iterations_, 20);
     EXPECT_EQ(allocations, 0) << "over iterations 2 to " << counted_iterations_ + 1;

@@ -389,18 +389,11 @@ TEST(SolverTest, UnconstrainedRisesAreUndoneWithinTheWatchedSteps) {
 // the cost never rises.
 TEST(SolverTest, AnUnconstrainedRiseNotUndoneIsReturnedFrom) {
   constexpr int kWatchedSteps = 2;
-  double x[4] = {testing::kBrownDennisStart[0], testing::kBrownDennisStart[1],
-                 testing::kBrownDennisStart[2], testing::kBrownDennisStart[3]};
-  ceres::Problem objective;
-  objective.AddResidualBlock(
-      new ceres::AutoDiffCostFunction<testing::BrownDennis, 20, 4>(
-          new testing::BrownDennis),
-      nullptr, x);
-  Problem problem(&objective);
+  testing::BrownDennisGaussNewton brown_dennis;
   Solver::Options options;
   options.max_num_iterations = 60;
   Solver::Summary summary;
-  Solve(options, &problem, &summary);
+  Solve(options, &brown_dennis.problem, &summary);
   ASSERT_TRUE(summary.IsSolutionUsable()) << summary.FullReport();
   const auto& rows = summary.iterations;
   size_t returned_at = 0;

@@ -123,6 +123,21 @@ struct BrownDennis {
   }
 };
 
+// Brown and Dennis's function as a plain ceres::AutoDiffCostFunction
+// residual block (Gauss–Newton under EXACT) at its start, wrapped in a
+// proxnlp::Problem without constraints.
+struct BrownDennisGaussNewton {
+  BrownDennisGaussNewton() : problem(&objective) {
+    objective.AddResidualBlock(
+        new ceres::AutoDiffCostFunction<BrownDennis, 20, 4>(new BrownDennis),
+        nullptr, x);
+  }
+  double x[4] = {kBrownDennisStart[0], kBrownDennisStart[1],
+                 kBrownDennisStart[2], kBrownDennisStart[3]};
+  ceres::Problem objective;
+  Problem problem;
+};
+
 // --- Relative pose -----------------------------------------------------------
 
 // The relative-pose error of Ceres's pose_graph_3d example between poses a
