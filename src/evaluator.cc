@@ -60,8 +60,9 @@ struct Evaluator::BlockState {
   // Into loss_gradients_ (residual blocks with a loss, EXACT only).
   int loss_gradient_offset = -1;
   bool use_second_order = false;
-  // The last evaluation left a rank-one loss curvature term to add.
-  bool loss_curvature = false;
+  // The weight w of the rank-one loss curvature term w·ggᵀ the last
+  // evaluation left to add (0: none).
+  double loss_curvature = 0.0;
   double cost = 0.0;
 };
 
@@ -186,12 +187,19 @@ Evaluator::Evaluator(const Program& program, const EvaluatorOptions& options)
       for (const FunctionParameter& parameter : block.parameters) {
         if (parameter.variable < 0) continue;
         num_loss_gradient_values +=
-            2 * program.variables[parameter.variable].tangent_size;
+            program.variables[parameter.variable].tangent_size;
       }
     }
   }
   values_.resize(num_values);
   loss_gradients_.resize(num_loss_gradient_values);
+  if (num_loss_gradient_values > 0) {
+    int max_tangent_size = 0;
+    for (const VariableBlock& variable : program.variables) {
+      max_tangent_size = std::max(max_tangent_size, variable.tangent_size);
+    }
+    weighted_loss_gradient_.resize(max_tangent_size);
+  }
   jacobians_.resize(num_jacobian_values);
   pair_values_.resize(num_pair_values);
   if (exact) {
@@ -348,14 +356,14 @@ bool Evaluator::EvaluateBlock(int index, const double* x, bool derivatives,
       std::copy(values, values + rows, uncorrected);
       // Ceres's loss correction, and under EXACT the curvature it drops
       // (robust_loss_hessian.h).
-      state.loss_curvature = false;
+      state.loss_curvature = 0.0;
       if (block.loss != nullptr) {
         const LossCorrection correction = MakeLossCorrection(
             rho, squared_norm,
             state.loss_gradient_offset >= 0 ? loss_curvature_weight_ : 0.0);
-        state.loss_curvature = correction.curvature != 0.0;
+        state.loss_curvature = correction.curvature;
         double* loss_gradient =
-            state.loss_curvature
+            state.loss_curvature != 0.0
                 ? loss_gradients_.data() + state.loss_gradient_offset
                 : nullptr;
         for (int p = 0; p < num_parameters; ++p) {
@@ -364,7 +372,7 @@ bool Evaluator::EvaluateBlock(int index, const double* x, bool derivatives,
           const int t = program_.variables[v].tangent_size;
           CorrectJacobian(correction, uncorrected, rows, t,
                           jacobians + jacobian_offsets[p], loss_gradient);
-          if (loss_gradient != nullptr) loss_gradient += 2 * t;
+          if (loss_gradient != nullptr) loss_gradient += t;
         }
         for (int k = 0; k < rows; ++k) {
           values[k] *= correction.residual_scaling;
@@ -583,18 +591,18 @@ void Evaluator::Assemble(bool derivatives) {
           jacobians_.data() + jacobian_offsets[pair.q], block.num_rows,
           hessian_.valuePtr());
     }
-    if (state.loss_curvature) AddLossCurvature(block, state);
+    if (state.loss_curvature != 0.0) AddLossCurvature(block, state);
   }
 }
 
 void Evaluator::AddLossCurvature(const FunctionBlock& block,
                                  const BlockState& state) {
-  // Parameter p's g_p and w·g_p, after those of the variables before p.
+  // Parameter p's g_p, after those of the variables before p.
   const auto loss_gradient = [&](int p) {
     int offset = state.loss_gradient_offset;
     for (int k = 0; k < p; ++k) {
       const int v = block.parameters[k].variable;
-      if (v >= 0) offset += 2 * program_.variables[v].tangent_size;
+      if (v >= 0) offset += program_.variables[v].tangent_size;
     }
     return loss_gradients_.data() + offset;
   };
@@ -602,10 +610,15 @@ void Evaluator::AddLossCurvature(const FunctionBlock& block,
     const Pair& pair = pairs_[k];
     const int tp =
         program_.variables[block.parameters[pair.p].variable].tangent_size;
-    // w·g_p g_qᵀ, as the product of two one-row matrices.
-    hessian_pattern_.AddTransposeProduct(
-        pair.block_id, loss_gradient(pair.p) + tp, loss_gradient(pair.q), 1,
-        hessian_.valuePtr());
+    // w·g_p g_qᵀ, as the product of two one-row matrices; w·g_p is formed
+    // here, so that loss_gradients_ holds g alone (half the size of the
+    // Jacobians it comes from).
+    const double* g_p = loss_gradient(pair.p);
+    double* weighted = weighted_loss_gradient_.data();
+    for (int i = 0; i < tp; ++i) weighted[i] = state.loss_curvature * g_p[i];
+    hessian_pattern_.AddTransposeProduct(pair.block_id, weighted,
+                                         loss_gradient(pair.q), 1,
+                                         hessian_.valuePtr());
   }
 }
 

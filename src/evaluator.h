@@ -149,8 +149,10 @@ class Evaluator {
   std::vector<Pair> pairs_;
   std::vector<double> pair_values_;
   // Per residual block with a loss under EXACT, per variable parameter p:
-  // g_p = J_pᵀr and w·g_p (robust_loss_hessian.h).
+  // g_p = J_pᵀr (robust_loss_hessian.h); the block's w is in its state.
   std::vector<double> loss_gradients_;
+  // AddLossCurvature's w·g of one parameter.
+  std::vector<double> weighted_loss_gradient_;
   // Per block: did its last evaluation succeed (char, not bool, so that
   // threads write distinct bytes).
   std::vector<char> block_ok_;

@@ -37,8 +37,6 @@ void CorrectJacobian(const LossCorrection& correction, const double* residuals,
   } else if (correction.curvature != 0.0) {
     Eigen::Map<Eigen::RowVectorXd> g(loss_gradient, cols);
     g.noalias() = r.transpose() * j;
-    Eigen::Map<Eigen::RowVectorXd>(loss_gradient + cols, cols) =
-        correction.curvature * g;
   }
   j *= correction.sqrt_rho1;
 }

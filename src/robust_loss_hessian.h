@@ -43,7 +43,7 @@ LossCorrection MakeLossCorrection(const double rho[3], double squared_norm,
 // Corrects one parameter's tangent Jacobian J (rows × cols, row-major) in
 // place, r being the block's uncorrected residuals. With a nonzero
 // curvature, also writes g = Jᵀr (J before the correction) into
-// loss_gradient[0, cols) and w·g into loss_gradient[cols, 2 cols).
+// loss_gradient[0, cols).
 void CorrectJacobian(const LossCorrection& correction, const double* residuals,
                      int rows, int cols, double* jacobian,
                      double* loss_gradient);
