@@ -73,13 +73,12 @@ class Termination {
   // moved x by at most (‖x‖∞ + parameter_tolerance) parameter_tolerance;
   // with augmented-Lagrangian rows, when the iterate meets primal_tolerance
   // and its step passes StepMeetsFunctionToleranceWithConstraints (the
-  // constraints are
-  // met, and the objective is as stationary as ceres::Solve asks of an
-  // unconstrained one); or when the steps have stopped moving x beyond
-  // rounding for kRoundingLevelIterations iterations and the KKT residuals
-  // are within kNearToleranceFactor of the tolerances. The callbacks see
-  // the converged iterate too; there is nothing left for their answer to
-  // stop.
+  // constraints are met, and the objective is as stationary as ceres::Solve
+  // asks of an unconstrained one); or when the steps have stopped moving x
+  // beyond rounding for kRoundingLevelIterations iterations and the KKT
+  // residuals are within kNearToleranceFactor of the tolerances. The
+  // callbacks see the converged iterate too; there is nothing left for
+  // their answer to stop.
   bool Converged(double scaled_cost, bool ceres_tests_apply);
 
   // True, after ending, when a callback asks to stop, the iteration or time
