@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "all_finite.h"
 #include "parallel_for.h"
 #include "robust_loss_hessian.h"
 
@@ -14,13 +15,6 @@ using RowMajorMatrix =
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 using MatrixRef = Eigen::Map<RowMajorMatrix>;
 using ConstMatrixRef = Eigen::Map<const RowMajorMatrix>;
-
-bool AllFinite(const double* values, int n) {
-  for (int i = 0; i < n; ++i) {
-    if (!std::isfinite(values[i])) return false;
-  }
-  return true;
-}
 
 // Block sizes of the Hessian's rows and columns and of the Jacobian's
 // columns: one block per variable.
@@ -119,6 +113,15 @@ Evaluator::Evaluator(const Program& program, const EvaluatorOptions& options)
         program.variables[v].ambient_size * program.variables[v].tangent_size;
   }
   plus_jacobians_.resize(plus_size);
+  // A Euclidean variable's Plus Jacobian is the identity at every point: set
+  // once here, not at every derivative evaluation.
+  for (size_t v = 0; v < program.variables.size(); ++v) {
+    const VariableBlock& variable = program.variables[v];
+    if (variable.manifold != nullptr) continue;
+    MatrixRef(plus_jacobians_.data() + plus_jacobian_offsets_[v],
+              variable.ambient_size, variable.tangent_size)
+        .setIdentity();
+  }
 
   const int num_variables = static_cast<int>(program.variables.size());
   const bool exact =
@@ -407,7 +410,12 @@ bool Evaluator::EvaluateBlock(int index, const double* x, bool derivatives,
   double* pair_values = pair_values_.data() + state.pair_values_offset;
   const Pair* pairs_begin = pairs_.data() + state.pairs_begin;
   const Pair* pairs_end = pairs_.data() + state.pairs_end;
-  {
+  bool any_weight = false;
+  for (int k = 0; k < rows; ++k) any_weight |= (weights[k] != 0.0);
+  // A residual block's pairs start from JᵀJ and a zero-weight block's are
+  // zero; otherwise the weighted Hessian below writes each pair whole.
+  const bool is_residual = block.kind == FunctionKind::kResidual;
+  if (is_residual || !any_weight) {
     const Pair& last = *(pairs_end - 1);
     const int size =
         last.offset +
@@ -415,20 +423,18 @@ bool Evaluator::EvaluateBlock(int index, const double* x, bool derivatives,
             program_.variables[block.parameters[last.q].variable].tangent_size;
     std::fill(pair_values, pair_values + size, 0.0);
   }
-  for (const Pair* pair = pairs_begin; pair != pairs_end; ++pair) {
-    const int tp =
-        program_.variables[block.parameters[pair->p].variable].tangent_size;
-    const int tq =
-        program_.variables[block.parameters[pair->q].variable].tangent_size;
-    MatrixRef out(pair_values + pair->offset, tp, tq);
-    if (block.kind == FunctionKind::kResidual) {
+  if (is_residual) {
+    for (const Pair* pair = pairs_begin; pair != pairs_end; ++pair) {
+      const int tp =
+          program_.variables[block.parameters[pair->p].variable].tangent_size;
+      const int tq =
+          program_.variables[block.parameters[pair->q].variable].tangent_size;
+      MatrixRef out(pair_values + pair->offset, tp, tq);
       ConstMatrixRef jp(jacobians + jacobian_offsets[pair->p], rows, tp);
       ConstMatrixRef jq(jacobians + jacobian_offsets[pair->q], rows, tq);
       out.noalias() += jp.transpose() * jq;
     }
   }
-  bool any_weight = false;
-  for (int k = 0; k < rows; ++k) any_weight |= (weights[k] != 0.0);
   if (!any_weight) return true;
   GrowTo(&scratch->ambient_hessian, ambient_total * ambient_total);
   if (!block.second_order->EvaluateWeightedHessian(
@@ -462,13 +468,21 @@ bool Evaluator::EvaluateBlock(int index, const double* x, bool derivatives,
     // The retraction's own second-order term, Σ_a ∂L/∂x_a ∂²Plus_a, is
     // added per variable once all blocks are in (ManifoldCurvature).
     if (vp.manifold == nullptr && vq.manifold == nullptr) {
-      out += h;
+      if (is_residual) {
+        out += h;
+      } else {
+        out = h;
+      }
     } else {
       const ConstMatrixRef pp(plus_jacobian(block.parameters[pair->p].variable),
                               vp.ambient_size, vp.tangent_size);
       const ConstMatrixRef pq(plus_jacobian(block.parameters[pair->q].variable),
                               vq.ambient_size, vq.tangent_size);
-      out.noalias() += pp.transpose() * h * pq;
+      if (is_residual) {
+        out.noalias() += pp.transpose() * h * pq;
+      } else {
+        out.noalias() = pp.transpose() * h * pq;
+      }
     }
   }
   return true;
@@ -478,18 +492,14 @@ bool Evaluator::EvaluateBlocks(const double* x, bool derivatives,
                                const Vector* multipliers, std::string* error) {
   const double start = Seconds();
   if (derivatives) {
-    ParallelFor(
-        options_.num_threads, static_cast<int>(program_.variables.size()),
-        [&](int v) {
-          const VariableBlock& variable = program_.variables[v];
-          double* plus = plus_jacobians_.data() + plus_jacobian_offsets_[v];
-          if (variable.manifold == nullptr) {
-            MatrixRef(plus, variable.ambient_size, variable.tangent_size)
-                .setIdentity();
-          } else {
-            variable.manifold->PlusJacobian(x + variable.ambient_offset, plus);
-          }
-        });
+    ParallelFor(options_.num_threads,
+                static_cast<int>(program_.variables.size()), [&](int v) {
+                  const VariableBlock& variable = program_.variables[v];
+                  if (variable.manifold == nullptr) return;
+                  variable.manifold->PlusJacobian(
+                      x + variable.ambient_offset,
+                      plus_jacobians_.data() + plus_jacobian_offsets_[v]);
+                });
   }
   // Blocks go to the threads in chunks that share one scratch space.
   constexpr int kBlocksPerChunk = 32;
@@ -616,9 +626,8 @@ void Evaluator::AddLossCurvature(const FunctionBlock& block,
     const double* g_p = loss_gradient(pair.p);
     double* weighted = weighted_loss_gradient_.data();
     for (int i = 0; i < tp; ++i) weighted[i] = state.loss_curvature * g_p[i];
-    hessian_pattern_.AddTransposeProduct(pair.block_id, weighted,
-                                         loss_gradient(pair.q), 1,
-                                         hessian_.valuePtr());
+    hessian_pattern_.AddTransposeProduct(
+        pair.block_id, weighted, loss_gradient(pair.q), 1, hessian_.valuePtr());
   }
 }
 

@@ -13,6 +13,7 @@
 
 #include "Eigen/Core"
 #include "Eigen/SparseCore"
+#include "all_finite.h"
 #include "condensed_kkt_solver.h"
 #include "dense_ldlt_kkt_solver.h"
 #include "preconditioned_gmres.h"
@@ -36,7 +37,10 @@ bool HasSortedColumns(const SparseMatrix& matrix) {
   return true;
 }
 
-bool AllFinite(const SparseMatrix& matrix) {
+bool AllEntriesFinite(const SparseMatrix& matrix) {
+  if (matrix.isCompressed()) {
+    return AllFinite(matrix.valuePtr(), matrix.nonZeros());
+  }
   for (int j = 0; j < matrix.outerSize(); ++j) {
     for (SparseMatrix::InnerIterator it(matrix, j); it; ++it) {
       if (!std::isfinite(it.value())) return false;
@@ -103,8 +107,8 @@ bool ValidateKktSolveArguments(int n, int m, const SparseMatrix& hessian,
              std::to_string(mu) + ".";
     return false;
   }
-  if (!AllFinite(hessian) || !AllFinite(jacobian) || !r_x.allFinite() ||
-      !r_lambda.allFinite()) {
+  if (!AllEntriesFinite(hessian) || !AllEntriesFinite(jacobian) ||
+      !r_x.allFinite() || !r_lambda.allFinite()) {
     *error = "KktSolver: the Hessian, Jacobian or residuals are not finite.";
     return false;
   }
@@ -195,9 +199,8 @@ bool KktSolver::SolveWithLastFactorization(
   };
   // rhs holds −(r_x, r_λ), the right-hand side of K z = −r.
   Vector& solution = w.solution;
-  const GmresResult gmres =
-      SolveWithPreconditionedGmres(multiply, precondition, rhs, max_iterations,
-                                   1e-13, &solution, &w.gmres);
+  const GmresResult gmres = SolveWithPreconditionedGmres(
+      multiply, precondition, rhs, max_iterations, 1e-13, &solution, &w.gmres);
   if (gmres.num_iterations == 0 || !solution.allFinite()) return false;
   Vector& residual = w.residual;
   multiply(solution, &residual);

@@ -14,19 +14,69 @@ SparsityPattern::SparsityPattern(const SparseMatrix& matrix)
       num_entries_(matrix.nonZeros()),
       hash_(Hash(matrix)) {}
 
-std::uint64_t SparsityPattern::Hash(const SparseMatrix& matrix) {
-  // FNV-1a over 64-bit words (column << 32 | row): order-sensitive, so
-  // that moving an entry to another row or column changes it.
-  constexpr std::uint64_t kPrime = 0x100000001b3ull;
-  std::uint64_t hash = 0xcbf29ce484222325ull;
-  for (Eigen::Index j = 0; j < matrix.outerSize(); ++j) {
-    for (SparseMatrix::InnerIterator it(matrix, j); it; ++it) {
-      const std::uint64_t word = (static_cast<std::uint64_t>(j) << 32) |
-                                 static_cast<std::uint32_t>(it.row());
-      hash = (hash ^ word) * kPrime;
+namespace {
+
+// FNV-1a in four interleaved lanes, word k going to lane k mod 4: the lanes
+// keep four multiplications in flight instead of chaining each on the one
+// before. Order-sensitive within each lane.
+class LaneHash {
+ public:
+  void Add(const SparseMatrix::StorageIndex* words, Eigen::Index size) {
+    Eigen::Index k = 0;
+    for (; k < size && position_ % 4 != 0; ++k) AddOne(words[k]);
+    const Eigen::Index groups_begin = k;
+    for (; k + 4 <= size; k += 4) {
+      for (int lane = 0; lane < 4; ++lane) {
+        lanes_[lane] = Mix(lanes_[lane], words[k + lane]);
+      }
     }
+    position_ += k - groups_begin;
+    for (; k < size; ++k) AddOne(words[k]);
   }
-  return hash;
+  void AddOne(SparseMatrix::StorageIndex word) {
+    lanes_[position_ % 4] = Mix(lanes_[position_ % 4], word);
+    ++position_;
+  }
+  std::uint64_t Value() const {
+    std::uint64_t hash = kBasis;
+    for (std::uint64_t lane : lanes_) hash = (hash ^ lane) * kPrime;
+    return hash;
+  }
+
+ private:
+  static constexpr std::uint64_t kPrime = 0x100000001b3ull;
+  static constexpr std::uint64_t kBasis = 0xcbf29ce484222325ull;
+  static std::uint64_t Mix(std::uint64_t lane,
+                           SparseMatrix::StorageIndex word) {
+    return (lane ^ static_cast<std::uint32_t>(word)) * kPrime;
+  }
+  std::uint64_t lanes_[4] = {kBasis, kBasis ^ 1, kBasis ^ 2, kBasis ^ 3};
+  Eigen::Index position_ = 0;
+};
+
+}  // namespace
+
+std::uint64_t SparsityPattern::Hash(const SparseMatrix& matrix) {
+  // Over the column starts, then the row indices, in storage order, so that
+  // moving an entry to another row or column changes it. An uncompressed
+  // matrix hashes as its compressed form.
+  LaneHash starts;
+  LaneHash rows;
+  if (matrix.isCompressed()) {
+    starts.Add(matrix.outerIndexPtr(), matrix.outerSize() + 1);
+    rows.Add(matrix.innerIndexPtr(), matrix.nonZeros());
+  } else {
+    SparseMatrix::StorageIndex start = 0;
+    for (Eigen::Index j = 0; j < matrix.outerSize(); ++j) {
+      starts.AddOne(start);
+      for (SparseMatrix::InnerIterator it(matrix, j); it; ++it) {
+        rows.AddOne(static_cast<SparseMatrix::StorageIndex>(it.row()));
+        ++start;
+      }
+    }
+    starts.AddOne(start);
+  }
+  return starts.Value() ^ (rows.Value() * 0x9e3779b97f4a7c15ull);
 }
 
 bool SparsityPattern::Matches(const SparseMatrix& matrix) const {
@@ -116,11 +166,10 @@ KktSolverBase::SolveOutcome KktSolverBase::TrySolve(
   // pass over H and J, and the answer is the same.
   const double rhs_scale = 1.0 + rhs.lpNorm<Eigen::Infinity>();
   if (!AcceptsRefinedStep(refinement.residual_norm, rhs_scale) &&
-      !AcceptsRefinedStep(
-          refinement.residual_norm,
-          rhs_scale +
-              KktInfNorm(hessian, jacobian, mask_, mu_, delta, &row_sums_) *
-                  solution.lpNorm<Eigen::Infinity>())) {
+      !AcceptsRefinedStep(refinement.residual_norm,
+                          rhs_scale + KktInfNorm(hessian, jacobian, mask_, mu_,
+                                                 delta, &row_sums_) *
+                                          solution.lpNorm<Eigen::Infinity>())) {
     *error = "KktSolver: the refined step's residual " +
              std::to_string(refinement.residual_norm) +
              " is above the acceptance tolerance.";

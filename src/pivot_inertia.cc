@@ -15,7 +15,11 @@ void PivotInertia::PrepareScales(const SparseMatrix& hessian,
                                  const Vector& mask) {
   hessian_diagonal_.setZero();
   off_diagonal_row_max_.setZero();
+  // Column j's own maximum is kept in a register: updating its entry of
+  // off_diagonal_row_max_ for every entry of the column would chain each
+  // update on the store before it.
   for (int j = 0; j < n_; ++j) {
+    double column_max = off_diagonal_row_max_[j];
     for (SparseMatrix::InnerIterator it(hessian, j); it; ++it) {
       const int i = static_cast<int>(it.row());
       const double value = std::abs(it.value());
@@ -23,15 +27,16 @@ void PivotInertia::PrepareScales(const SparseMatrix& hessian,
         hessian_diagonal_[j] = it.value();
       } else {
         off_diagonal_row_max_[i] = std::max(off_diagonal_row_max_[i], value);
-        off_diagonal_row_max_[j] = std::max(off_diagonal_row_max_[j], value);
+        column_max = std::max(column_max, value);
       }
     }
     for (SparseMatrix::InnerIterator it(jacobian, j); it; ++it) {
       const int i = n_ + static_cast<int>(it.row());
       const double value = mask[it.row()] * std::abs(it.value());
       off_diagonal_row_max_[i] = std::max(off_diagonal_row_max_[i], value);
-      off_diagonal_row_max_[j] = std::max(off_diagonal_row_max_[j], value);
+      column_max = std::max(column_max, value);
     }
+    off_diagonal_row_max_[j] = column_max;
   }
 }
 

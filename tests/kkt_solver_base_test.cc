@@ -210,5 +210,35 @@ TEST(KktSolverBase, RejectsAPatternWithTheSameNumberOfEntries) {
   EXPECT_TRUE(solver.ApplyLastFactorization(p.jacobian, &z));
 }
 
+// The fingerprint reads the pattern, not its storage: the same pattern left
+// uncompressed (as insert() leaves it) is accepted, and an entry moved to
+// another column with the same number of entries is not.
+TEST(KktSolverBase, PatternCheckReadsEntriesNotStorage) {
+  const KktProblem p = SmallProblem();
+  KktProblem uncompressed = p;
+  uncompressed.jacobian.uncompress();
+  ASSERT_FALSE(uncompressed.jacobian.isCompressed());
+  ScriptedKktSolver solver(KktSolverOptions(), p);
+  KktStep step;
+  std::string error;
+  EXPECT_EQ(TrySolve(&solver, uncompressed, &step, &error),
+            KktSolverBase::SolveOutcome::kSolved)
+      << error;
+
+  // Every entry of J but (0, 0), and every entry but (0, 1): the same rows
+  // in each column but the first two.
+  KktProblem first = p;
+  first.jacobian = AllEntries(MatrixXd::Ones(2, 4));
+  KktProblem second = first;
+  first.jacobian.coeffRef(0, 0) = 0.0;
+  first.jacobian.prune(0.0);
+  second.jacobian.coeffRef(0, 1) = 0.0;
+  second.jacobian.prune(0.0);
+  ScriptedKktSolver created(KktSolverOptions(), first);
+  EXPECT_EQ(TrySolve(&created, second, &step, &error),
+            KktSolverBase::SolveOutcome::kInvalidInput);
+  EXPECT_NE(error.find("pattern"), std::string::npos) << error;
+}
+
 }  // namespace
 }  // namespace proxnlp::internal
