@@ -22,24 +22,27 @@ class DenseLdltKktSolver final : public KktSolverBase {
                      const SparseMatrix& hessian, const SparseMatrix& jacobian)
       : KktSolverBase(options, hessian, jacobian),
         inertia_(n(), m()),
-        matrix_(n() + m(), n() + m()),
+        matrix_(Eigen::MatrixXd::Zero(n() + m(), n() + m())),
         ldlt_(n() + m()) {}
 
  private:
   void AssembleValues(const SparseMatrix& hessian, const SparseMatrix& jacobian,
                       const std::vector<bool>& active, double mu) override {
-    inertia_.PrepareScales(hessian, jacobian, mask());
-    // Only the lower triangle is read by Eigen::LDLT<..., Lower>.
-    matrix_.setZero();
+    // Only the lower triangle is read by Eigen::LDLT<..., Lower>. The
+    // patterns are fixed, so the entries outside them stay zero from the
+    // construction and only those inside are written; the primal diagonal,
+    // which Factorize overwrites, is cleared first.
+    matrix_.diagonal().head(n()).setZero();
     for (int j = 0; j < n(); ++j) {
       for (SparseMatrix::InnerIterator it(hessian, j); it; ++it) {
         matrix_(it.row(), j) = it.value();
       }
       for (SparseMatrix::InnerIterator it(jacobian, j); it; ++it) {
-        if (active[it.row()]) matrix_(n() + it.row(), j) = it.value();
+        matrix_(n() + it.row(), j) = active[it.row()] ? it.value() : 0.0;
       }
     }
     matrix_.diagonal().tail(m()).setConstant(-mu);
+    inertia_.PrepareScalesFromDense(matrix_);
   }
 
   Inertia Factorize(double delta, std::string* rejection) override {

@@ -436,6 +436,15 @@ bool Evaluator::EvaluateBlock(int index, const double* x, bool derivatives,
     }
   }
   if (!any_weight) return true;
+  // One Euclidean parameter: its ambient Hessian is its one pair, in the
+  // same row-major layout, so the function writes it in place.
+  if (!is_residual && num_parameters == 1 && pairs_end - pairs_begin == 1 &&
+      program_.variables[block.parameters[0].variable].manifold == nullptr) {
+    double* pair = pair_values + pairs_begin->offset;
+    return block.second_order->EvaluateWeightedHessian(
+               scratch->parameter_pointers.data(), weights, pair) &&
+           AllFinite(pair, ambient_total * ambient_total);
+  }
   GrowTo(&scratch->ambient_hessian, ambient_total * ambient_total);
   if (!block.second_order->EvaluateWeightedHessian(
           scratch->parameter_pointers.data(), weights,

@@ -40,6 +40,34 @@ void PivotInertia::PrepareScales(const SparseMatrix& hessian,
   }
 }
 
+void PivotInertia::PrepareScalesFromDense(const Eigen::MatrixXd& kkt_lower) {
+  off_diagonal_row_max_.setZero();
+  const int size = n_ + m_;
+  double* row_max = off_diagonal_row_max_.data();
+  for (int j = 0; j < n_; ++j) {
+    const double* column =
+        kkt_lower.data() + static_cast<Eigen::Index>(j) * size;
+    hessian_diagonal_[j] = column[j];
+    // The column's maximum in two lanes, so that the comparisons do not
+    // chain on each other.
+    double column_max[2] = {row_max[j], row_max[j]};
+    int i = j + 1;
+    for (; i + 2 <= size; i += 2) {
+      for (int lane = 0; lane < 2; ++lane) {
+        const double value = std::abs(column[i + lane]);
+        row_max[i + lane] = std::max(row_max[i + lane], value);
+        column_max[lane] = std::max(column_max[lane], value);
+      }
+    }
+    if (i < size) {
+      const double value = std::abs(column[i]);
+      row_max[i] = std::max(row_max[i], value);
+      column_max[0] = std::max(column_max[0], value);
+    }
+    row_max[j] = std::max(column_max[0], column_max[1]);
+  }
+}
+
 // The scale is the row's, not the largest pivot's, because small pivots are
 // legitimate: with small μ a constraint row eliminated first has pivot −μ
 // and makes the pivots of its variables ~‖J_i‖²/μ.

@@ -22,6 +22,12 @@ class PivotInertia {
   void PrepareScales(const SparseMatrix& hessian, const SparseMatrix& jacobian,
                      const Vector& mask);
 
+  // The same from K's lower triangle stored densely (H in the first n rows
+  // and columns, J weighted by the mask in the last m rows; the (2,2) block
+  // is not read), for DENSE_LDLT, whose contiguous columns this reads
+  // faster than the sparse patterns.
+  void PrepareScalesFromDense(const Eigen::MatrixXd& kkt_lower);
+
   // H's diagonal (0 where H's pattern lacks the entry), from PrepareScales.
   const Vector& hessian_diagonal() const { return hessian_diagonal_; }
 
