@@ -90,5 +90,59 @@ TEST_F(PivotInertiaTest, RegularizationEntersTheScale) {
   EXPECT_FALSE(Wanted(1e-12, 1.0, -0.1, 1e2, 0.1));
 }
 
+// The dense reading gives DENSE_LDLT the scales the sparse one gives: the
+// same diagonal, and the same verdicts on pivots at the edge of each row's
+// scale, with an inactive row's Jacobian entries left out.
+TEST(PivotInertia, DenseScalesAreTheSparseOnes) {
+  const int n = 5;
+  const int m = 3;
+  Eigen::MatrixXd h = Eigen::MatrixXd::Random(n, n);
+  h = (h + h.transpose()).eval();
+  h(1, 3) = h(3, 1) = 0.0;  // an entry outside the pattern
+  Eigen::MatrixXd j = 10.0 * Eigen::MatrixXd::Random(m, n);
+  Vector mask(m);
+  mask << 1.0, 0.0, 1.0;
+  const SparseMatrix hessian =
+      Eigen::MatrixXd(h.triangularView<Eigen::Lower>()).sparseView();
+  const SparseMatrix jacobian = j.sparseView();
+  PivotInertia sparse(n, m);
+  sparse.PrepareScales(hessian, jacobian, mask);
+
+  Eigen::MatrixXd kkt = Eigen::MatrixXd::Zero(n + m, n + m);
+  kkt.topLeftCorner(n, n) = h.triangularView<Eigen::Lower>();
+  kkt.bottomLeftCorner(m, n) = mask.asDiagonal() * j;
+  kkt.diagonal().tail(m).setConstant(-0.1);
+  kkt.topRightCorner(n, m).setConstant(1e9);  // the upper triangle: unread
+  PivotInertia dense(n, m);
+  dense.PrepareScalesFromDense(kkt);
+  EXPECT_EQ(dense.hessian_diagonal(), sparse.hessian_diagonal());
+
+  // Each primal row's largest off-diagonal entry, found by a pivot just
+  // above and just below pivot_relative_tolerance times it.
+  for (int row = 0; row < n; ++row) {
+    double scale = std::abs(h(row, row));
+    for (int k = 0; k < n; ++k) {
+      if (k != row) scale = std::max(scale, std::abs(h(row, k)));
+    }
+    for (int k = 0; k < m; ++k) {
+      scale = std::max(scale, mask[k] * std::abs(j(k, row)));
+    }
+    for (double factor : {0.9, 1.1}) {
+      Vector pivots = Vector::Ones(n + m);
+      pivots.tail(m).setConstant(-0.1);
+      pivots[row] = factor * 1e-3 * scale;
+      std::string sparse_rejection;
+      std::string dense_rejection;
+      const bool sparse_wanted =
+          sparse.HasWantedInertia(0.0, 0.1, pivots, 1e-3, &sparse_rejection);
+      EXPECT_EQ(sparse_wanted, factor > 1.0) << row;
+      EXPECT_EQ(
+          dense.HasWantedInertia(0.0, 0.1, pivots, 1e-3, &dense_rejection),
+          sparse_wanted)
+          << row;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace proxnlp::internal
