@@ -6,16 +6,17 @@
 
 #include "Eigen/Cholesky"
 #include "Eigen/Core"
+#include "dense_ldlt.h"
 #include "kkt_solver_base.h"
 #include "pivot_inertia.h"
 
 namespace proxnlp::internal {
 namespace {
 
-// Assembles the dense (n+m)² K and factors it with Eigen's LDLᵀ, which
-// pivots on the largest remaining diagonal entry (1×1 pivots only); by
-// Sylvester's law of inertia the signs of D are the inertia of K(δ)
-// whenever the factorisation exists.
+// Assembles the dense (n+m)² K and factors it with DenseLdlt, which pivots
+// on the largest remaining diagonal entry (1×1 pivots only); by Sylvester's
+// law of inertia the signs of D are the inertia of K(δ) whenever the
+// factorisation exists.
 class DenseLdltKktSolver final : public KktSolverBase {
  public:
   DenseLdltKktSolver(const KktSolverOptions& options,
@@ -28,7 +29,7 @@ class DenseLdltKktSolver final : public KktSolverBase {
  private:
   void AssembleValues(const SparseMatrix& hessian, const SparseMatrix& jacobian,
                       const std::vector<bool>& active, double mu) override {
-    // Only the lower triangle is read by Eigen::LDLT<..., Lower>. The
+    // Only the lower triangle is read by the factorisation. The
     // patterns are fixed, so the entries outside them stay zero from the
     // construction and only those inside are written; the primal diagonal,
     // which Factorize overwrites, is cleared first.
@@ -61,14 +62,12 @@ class DenseLdltKktSolver final : public KktSolverBase {
   // false when the factorisation broke down.
   bool FactorizeWithPivots(double delta) {
     matrix_.diagonal().head(n()) = inertia_.hessian_diagonal().array() + delta;
-    ldlt_.compute(matrix_);
     condensed_ = false;
-    if (ldlt_.info() == Eigen::Success) {
-      // LDLT factors P K Pᵀ = L D Lᵀ.
-      pivots_ = ldlt_.transpositionsP().transpose() * ldlt_.vectorD();
+    if (ldlt_.Factorize(matrix_)) {
+      pivots_ = ldlt_.pivots();
       return true;
     }
-    // Eigen's LDLᵀ pivots on the largest diagonal entry, 1×1 only, so it
+    // The LDLᵀ pivots on the largest diagonal entry, 1×1 only, so it
     // can eliminate H's null direction before the constraint rows that
     // make K regular, and break down on a zero pivot although K has the
     // right inertia (H singular, positive definite on J's null space).
@@ -92,7 +91,7 @@ class DenseLdltKktSolver final : public KktSolverBase {
 
   bool SolveInPlace(const SparseMatrix& /*jacobian*/, Vector* b) override {
     if (!condensed_) {
-      ldlt_.solveInPlace(*b);
+      ldlt_.SolveInPlace(b);
       return true;
     }
     // K z = b through S: S z_x = b_x + J_Aᵀ b_λ/μ, z_λ = (J_A z_x − b_λ)/μ.
@@ -108,7 +107,7 @@ class DenseLdltKktSolver final : public KktSolverBase {
 
   PivotInertia inertia_;
   Eigen::MatrixXd matrix_;
-  Eigen::LDLT<Eigen::MatrixXd, Eigen::Lower> ldlt_;
+  DenseLdlt ldlt_;
   // Fallback when the LDLᵀ breaks down: the Cholesky factor of S, used
   // when condensed_.
   Eigen::LLT<Eigen::MatrixXd, Eigen::Lower> llt_;

@@ -1,5 +1,5 @@
-// DENSE_LDLT: the KKT matrix assembled densely and factored with Eigen's
-// pivoted LDLᵀ, for small problems.
+// DENSE_LDLT: the KKT matrix assembled densely and factored with a
+// pivoted LDLᵀ (dense_ldlt.h), for small problems.
 
 #ifndef PROXNLP_SRC_DENSE_LDLT_KKT_SOLVER_H_
 #define PROXNLP_SRC_DENSE_LDLT_KKT_SOLVER_H_
