@@ -88,6 +88,7 @@ if(PROXNLP_BUILD_TESTS)
   add_custom_target(sanitize_ci_subset)
   add_dependencies(sanitize_ci_subset
     kkt_solver_test kkt_solver_base_test dense_ldlt_kkt_solver_test
+    dense_ldlt_test all_finite_test
     sparse_ldlt_kkt_solver_test condensed_kkt_solver_test
     cholmod_cholesky_test iterative_refinement_test pivot_inertia_test
     constraint_set_test
