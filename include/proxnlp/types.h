@@ -48,7 +48,8 @@ enum class LinearSolverType {
   /// tangent dimension (bundle adjustment), SPARSE_CHOLESKY when they do not
   /// (pose graphs, trajectories).
   AUTO,
-  /// Dense LDLᵀ factorisation (Eigen) of the KKT matrix.
+  /// Dense LDLᵀ factorisation of the KKT matrix, with 1×1 pivots chosen as
+  /// Eigen::LDLT chooses them.
   DENSE_LDLT,
   /// Sparse simplicial LDLᵀ (Eigen) of the KKT matrix, with a fill-reducing
   /// ordering computed once per solve.
