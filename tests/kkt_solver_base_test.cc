@@ -180,6 +180,27 @@ TEST(KktSolverBase, InaccurateOutcomesLeaveNoFactorization) {
   }
 }
 
+// `p` with J of ones except at (row, column), outside its pattern.
+KktProblem WithJacobianEntryMissing(const KktProblem& p, int row, int column) {
+  KktProblem missing = p;
+  missing.jacobian = AllEntries(MatrixXd::Ones(2, 4));
+  missing.jacobian.coeffRef(row, column) = 0.0;
+  missing.jacobian.prune(0.0);
+  return missing;
+}
+
+// A solver created for `created_for` refuses `given`, before any trial.
+void ExpectPatternRejected(const KktProblem& created_for,
+                           const KktProblem& given) {
+  ScriptedKktSolver created(KktSolverOptions(), created_for);
+  KktStep step;
+  std::string error;
+  EXPECT_EQ(TrySolve(&created, given, &step, &error),
+            KktSolverBase::SolveOutcome::kInvalidInput);
+  EXPECT_NE(error.find("pattern"), std::string::npos) << error;
+  EXPECT_TRUE(created.trials.empty());
+}
+
 // The pattern check compares row indices, not only their number.
 TEST(KktSolverBase, RejectsAPatternWithTheSameNumberOfEntries) {
   const KktProblem p = SmallProblem();
@@ -190,18 +211,8 @@ TEST(KktSolverBase, RejectsAPatternWithTheSameNumberOfEntries) {
             KktSolverBase::SolveOutcome::kSolved);
 
   // J with every entry but (0, 1), and with every entry but (1, 2).
-  KktProblem moved = p;
-  moved.jacobian = AllEntries(MatrixXd::Ones(2, 4));
-  KktProblem original = moved;
-  moved.jacobian.coeffRef(0, 1) = 0.0;
-  moved.jacobian.prune(0.0);
-  original.jacobian.coeffRef(1, 2) = 0.0;
-  original.jacobian.prune(0.0);
-  ScriptedKktSolver created(KktSolverOptions(), original);
-  EXPECT_EQ(TrySolve(&created, moved, &step, &error),
-            KktSolverBase::SolveOutcome::kInvalidInput);
-  EXPECT_NE(error.find("pattern"), std::string::npos) << error;
-  EXPECT_TRUE(created.trials.empty());
+  const KktProblem moved = WithJacobianEntryMissing(p, 0, 1);
+  ExpectPatternRejected(WithJacobianEntryMissing(p, 1, 2), moved);
 
   // An invalid call keeps the last factorisation.
   Vector z = Vector::Ones(p.n() + p.m());
@@ -227,17 +238,8 @@ TEST(KktSolverBase, PatternCheckReadsEntriesNotStorage) {
 
   // Every entry of J but (0, 0), and every entry but (0, 1): the same rows
   // in each column but the first two.
-  KktProblem first = p;
-  first.jacobian = AllEntries(MatrixXd::Ones(2, 4));
-  KktProblem second = first;
-  first.jacobian.coeffRef(0, 0) = 0.0;
-  first.jacobian.prune(0.0);
-  second.jacobian.coeffRef(0, 1) = 0.0;
-  second.jacobian.prune(0.0);
-  ScriptedKktSolver created(KktSolverOptions(), first);
-  EXPECT_EQ(TrySolve(&created, second, &step, &error),
-            KktSolverBase::SolveOutcome::kInvalidInput);
-  EXPECT_NE(error.find("pattern"), std::string::npos) << error;
+  ExpectPatternRejected(WithJacobianEntryMissing(p, 0, 0),
+                        WithJacobianEntryMissing(p, 0, 1));
 }
 
 }  // namespace
