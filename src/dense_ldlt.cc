@@ -49,6 +49,8 @@ void SubtractPanelProducts(Eigen::MatrixXd* factor, int panel_begin, int c) {
   }
 }
 
+// The trailing columns after a panel, two at a time: four at a time spill
+// the weights out of the registers and are slower.
 template <int kWidth>
 void UpdateTrailing(Eigen::MatrixXd* factor, int panel_begin, int panel_end) {
   constexpr int kColumns = 2;
@@ -57,8 +59,9 @@ void UpdateTrailing(Eigen::MatrixXd* factor, int panel_begin, int panel_end) {
   for (; c + kColumns <= size; c += kColumns) {
     SubtractPanelProducts<kWidth, kColumns>(factor, panel_begin, c);
   }
-  for (; c < size; ++c)
+  for (; c < size; ++c) {
     SubtractPanelProducts<kWidth, 1>(factor, panel_begin, c);
+  }
 }
 
 }  // namespace
@@ -78,9 +81,9 @@ void DenseLdlt::ChoosePivotOrder(const Eigen::MatrixXd& matrix) {
   }
   // Eigen::LDLT's choice: the largest original diagonal magnitude among
   // the rows left, the first in the current order on ties, swapped into
-  // place.
-  // The largest first, in four lanes, then its first position: a search
-  // for the position itself would chain every comparison on the last.
+  // place. The largest value is found first, in four lanes, then its first
+  // position: a search for the position itself would chain every
+  // comparison on the one before.
   double* magnitudes = diagonal_magnitudes_.data();
   for (int k = 0; k < size_; ++k) {
     double lanes[4] = {magnitudes[k], magnitudes[k], magnitudes[k],

@@ -10,7 +10,7 @@
 // writes each trailing entry once per panel instead of once per column.
 // Eigen's own factorisation updates one column at a time through
 // matrix-vector products, whose call and blocking costs dominate at these
-// sizes (docs/benchmarks_mpc.md has the timings).
+// sizes (docs/algorithm.md, tuning history, has the timings).
 
 #ifndef PROXNLP_SRC_DENSE_LDLT_H_
 #define PROXNLP_SRC_DENSE_LDLT_H_
