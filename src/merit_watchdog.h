@@ -1,13 +1,15 @@
-// The watchdog of the nonmonotone search on problems without constraint
-// rows (after Chamberlain, Powell, Lemaréchal and Pedersen, 1982). There the
+// The watchdog of the nonmonotone search (after Chamberlain, Powell,
+// Lemaréchal and Pedersen, 1982), for rises from an iterate at which no
+// constraint row is active (always, on a problem without rows). There the
 // merit is the cost, and no curved constraint explains a rise: a full step
-// that raised it is kept only while the iterations after it bring the cost
+// that raised it is kept only while the iterations after it bring the merit
 // below its value before that step. If they do not within a few iterations,
-// the solve returns to that point, and the rest of it uses the monotone test,
-// as ceres::Solve's line search does. A far start (a pose graph whose
-// rotations are all wrong) gets the long steps that cross the bad region;
-// a rise into a region where steps are cut (a robust-loss bundle adjustment)
-// costs the watched iterations only (docs/algorithm.md, "The line search").
+// the solve returns to that point, and the rest of the subproblem uses the
+// monotone test, as ceres::Solve's line search does. A far start (a pose
+// graph whose rotations are all wrong) gets the long steps that cross the
+// bad region; a rise into a region where steps are cut (a robust-loss bundle
+// adjustment) costs the watched iterations only (docs/algorithm.md, "The
+// line search").
 
 #ifndef PROXNLP_SRC_MERIT_WATCHDOG_H_
 #define PROXNLP_SRC_MERIT_WATCHDOG_H_
@@ -54,6 +56,10 @@ class MeritWatchdog {
   // kReturn the watchdog is idle
   // and saved_x(), saved_lambda() hold the point to return to.
   Verdict Check(double merit);
+
+  // The merit changed (a new subproblem): a watched rise cannot be judged
+  // against the old one's value, so the watch ends without a verdict.
+  void Cancel() { remaining_ = 0; }
 
   const Vector& saved_x() const { return saved_x_; }
   const Vector& saved_lambda() const { return saved_lambda_; }

@@ -44,8 +44,8 @@ constexpr int kMaxHopelessRetreats = 3;
 // multipliers may be updated again at once); the cap keeps μ = μ_min from
 // looping.
 constexpr int kMaxOuterUpdatesPerIteration = 8;
-// Without constraint rows, the steps after a rise of the cost that may
-// bring it below its value before the rise (merit_watchdog.h).
+// The steps after a watched rise of the merit that may bring it below its
+// value before the rise (merit_watchdog.h).
 constexpr int kWatchedStepsAfterARise = 2;
 
 std::string FormatViolation(double value) {
@@ -73,8 +73,7 @@ class PdalMinimizer {
         termination_(options.termination, start_time),
         infeasibility_(options.infeasibility),
         stall_(options.outer_loop.max_num_stalled_inner_iterations),
-        watchdog_(m_ == 0 ? kWatchedStepsAfterARise : 0, program.num_ambient,
-                  m_) {
+        watchdog_(kWatchedStepsAfterARise, program.num_ambient, m_) {
     SizeWorkspaces(kkt);
   }
 
@@ -116,8 +115,21 @@ class PdalMinimizer {
   // (to ω, or, while the constraints are not met to primal_tolerance, by
   // Ceres's function tolerance for `last_step`, the step that led here).
   // False (after ending the solve) when the problem is found infeasible.
-  bool UpdateSubproblem(const Vector& c, double violation,
-                        bool constraints_met, const StepInfo& last_step);
+  // Whether a rise from the iterate is watched (merit_watchdog.h): without
+  // rows, or with augmented-Lagrangian rows none of which is active, where
+  // the merit is the cost. Not when every row is a hard bound: those are
+  // never in the active set, and their problems have the search's own rule
+  // for rises across the box (step_search.cc).
+  bool WatchesRises() const {
+    if (m_ == 0) return true;
+    if (bounds_.only_bound_rows()) return false;
+    for (bool active : iterate_.shifted.active) {
+      if (active) return false;
+    }
+    return true;
+  }
+  bool UpdateSubproblem(const Vector& c, double violation, bool constraints_met,
+                        const StepInfo& last_step);
 
   const MinimizerOptions& options_;
   const Program& program_;
@@ -133,6 +145,9 @@ class PdalMinimizer {
   InfeasibilityDetector infeasibility_;
   SubproblemStall stall_;
   MeritWatchdog watchdog_;
+  // Subproblems started (μ or λ_e changed), for the merit's value after the
+  // outer loop's update.
+  int num_subproblems_ = 0;
   std::unique_ptr<BclOuterLoop> outer_;
   std::unique_ptr<QuasiNewtonModel> quasi_newton_;
   Iterate iterate_;
@@ -179,28 +194,28 @@ void PdalMinimizer::SizeWorkspaces(KktSolver* kkt) {
   const int n = program_.num_tangent;
   const int m = m_;
   for (Vector* v : {&dx_, &violation_gradient_}) v->resize(n);
-  for (Vector* v : {&c_, &user_c_, &normal_, &user_normal_, &dlambda_,
-                    &lambda_old_, &estimate_, &filled_multipliers_,
-                    &certificate_.multipliers}) {
+  for (Vector* v :
+       {&c_, &user_c_, &normal_, &user_normal_, &dlambda_, &lambda_old_,
+        &estimate_, &filled_multipliers_, &certificate_.multipliers}) {
     v->resize(m);
   }
   x_old_.resize(program_.num_ambient);
   KktWorkspace& kkt_workspace = kkt_workspace_;
   kkt_workspace.lagrangian_gradient.resize(n);
-  for (Vector* v : {&kkt_workspace.user_c, &kkt_workspace.user_lambda,
-                    &kkt_workspace.projected,
-                    &kkt_workspace.iterate_estimate}) {
+  for (Vector* v :
+       {&kkt_workspace.user_c, &kkt_workspace.user_lambda,
+        &kkt_workspace.projected, &kkt_workspace.iterate_estimate}) {
     v->resize(m);
   }
   ActiveSetWorkspace& active = active_set_workspace_;
-  for (Vector* v : {&active.first_dx, &active.r_x, &active.round_dx,
-                    &active.h_dx}) {
+  for (Vector* v :
+       {&active.first_dx, &active.r_x, &active.round_dx, &active.h_dx}) {
     v->resize(n);
   }
-  for (Vector* v : {&active.first_dlambda, &active.shift, &active.predicted,
-                    &active.normal, &active.plus, &active.r_lambda,
-                    &active.residual_multipliers, &active.round_dlambda,
-                    &active.j_dx}) {
+  for (Vector* v :
+       {&active.first_dlambda, &active.shift, &active.predicted, &active.normal,
+        &active.plus, &active.r_lambda, &active.residual_multipliers,
+        &active.round_dlambda, &active.j_dx}) {
     v->resize(m);
   }
   active.model_active.reserve(m);
@@ -277,9 +292,9 @@ bool PdalMinimizer::UpdateSubproblem(const Vector& c, double violation,
     // can solve it: the outer update goes on (subproblem_stall.h).
     const bool hovering =
         !solved && update == 0 && stall_.enabled() &&
-        stall_.Update(use_dual_iterate ? dual_iterate_stationarity
-                                       : stationarity,
-                      outer_->omega());
+        stall_.Update(
+            use_dual_iterate ? dual_iterate_stationarity : stationarity,
+            outer_->omega());
     if (!solved && !hovering &&
         !(dual_iterate_estimate &&
           dual_iterate_stationarity <= outer_->omega())) {
@@ -322,8 +337,8 @@ bool PdalMinimizer::UpdateSubproblem(const Vector& c, double violation,
               TerminationType::INFEASIBLE,
               "Converged to a stationary point of the constraint violation "
               "that is not feasible (violation " +
-                  FormatViolation(user_violation) + "): " +
-                  LargestViolationsText(program_, user_normal) + ".");
+                  FormatViolation(user_violation) +
+                  "): " + LargestViolationsText(program_, user_normal) + ".");
           return false;
         }
         return true;
@@ -331,6 +346,8 @@ bool PdalMinimizer::UpdateSubproblem(const Vector& c, double violation,
     }
     // The merit function changed with μ or λ_e.
     search_.StartSubproblem();
+    watchdog_.Cancel();
+    ++num_subproblems_;
     stall_.Reset();
     merit_.Shift(outer_->subproblem(), evaluator_->constraints(),
                  &iterate_.shifted);
@@ -375,9 +392,9 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
       user_violation = projector_.Violation(user_c_);
     }
     const KktCertificate& certificate = certificate_;
-    ChooseKktCertificate(*evaluator_, projector_, scaling_, bounds_,
-                         iterate_.x, c, iterate_.shifted.lambda_plus,
-                         iterate_.lambda, options_.termination.primal_tolerance,
+    ChooseKktCertificate(*evaluator_, projector_, scaling_, bounds_, iterate_.x,
+                         c, iterate_.shifted.lambda_plus, iterate_.lambda,
+                         options_.termination.primal_tolerance,
                          options_.termination.dual_tolerance, &kkt_workspace_,
                          &certificate_);
     IterateReport report;
@@ -423,7 +440,7 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
       }
     }
 
-    // A rise of the cost that the steps since have not undone: back to the
+    // A watched rise that the steps since have not undone: back to the
     // point before it, and monotone from there.
     if (watchdog_.Check(merit) == MeritWatchdog::Verdict::kReturn) {
       iterate_.x = watchdog_.saved_x();
@@ -437,18 +454,23 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
       }
       search_.UseMonotoneTest();
       merit_.Shift(subproblem, evaluator_->constraints(), &iterate_.shifted);
-      merit = merit_.Value(subproblem, evaluator_->cost(),
-                           evaluator_->constraints(), iterate_.lambda,
-                           iterate_.x);
+      merit =
+          merit_.Value(subproblem, evaluator_->cost(),
+                       evaluator_->constraints(), iterate_.lambda, iterate_.x);
     }
 
     // The outer loop, then the Newton step of the subproblem.
+    const int subproblems_before = num_subproblems_;
     if (!UpdateSubproblem(
             c, violation,
             user_violation <= options_.termination.primal_tolerance, step)) {
       break;
     }
     const Subproblem& current = outer_->subproblem();
+    if (num_subproblems_ != subproblems_before) {
+      merit = merit_.Value(current, evaluator_->cost(), c, iterate_.lambda,
+                           iterate_.x);
+    }
     Vector& dx = dx_;
     Vector& dlambda = dlambda_;
     // The step modifies its H in place: the evaluator's, which the next
@@ -476,8 +498,9 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
       break;
     }
     newton_.UpdateRegularizationFloor(step);
-    // A rise beyond rounding: the monotone test accepts the ones below it.
-    if (step.merit_decrease < -RoundingSlack(merit)) {
+    // A rise beyond rounding (the monotone test accepts the ones below it),
+    // from an iterate whose merit is its cost.
+    if (step.merit_decrease < -RoundingSlack(merit) && WatchesRises()) {
       watchdog_.Watch(iterate_.x, iterate_.lambda, merit);
     }
     if (quasi_newton_) {

@@ -26,9 +26,9 @@ StepSearch::StepSearch(const StepSearchOptions& options, Evaluator* evaluator,
   for (Vector* v : {&correction_, &more_, &scaled_step_, &zero_r_x_}) {
     v->resize(n);
   }
-  for (Vector* v : {&trial_lambda_, &c_trial_, &correction_dlambda_,
-                    &more_dlambda_, &linearization_error_,
-                    &correction_r_lambda_}) {
+  for (Vector* v :
+       {&trial_lambda_, &c_trial_, &correction_dlambda_, &more_dlambda_,
+        &linearization_error_, &correction_r_lambda_}) {
     v->resize(m);
   }
   if (options_.nonmonotone_memory > 0) {
@@ -174,9 +174,9 @@ bool StepSearch::Search(const NewtonStep& newton, const Subproblem& subproblem,
   // Nonmonotone test (Grippo, Lampariello and Lucidi): compare with the
   // largest merit of the last few iterations of this subproblem, so that
   // full Newton steps along curved constraints, or across a far start's
-  // bad region, are not cut short. Without constraint rows the minimizer
-  // watches each rise (merit_watchdog.h) and may switch to the monotone
-  // test.
+  // bad region, are not cut short. From an iterate without an active row
+  // the minimizer watches each rise (merit_watchdog.h) and may switch to
+  // the monotone test.
   double reference = -std::numeric_limits<double>::infinity();
   if (!monotone_) {
     for (int k = 0; k < num_recent_merits_; ++k) {

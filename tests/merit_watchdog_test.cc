@@ -65,5 +65,19 @@ TEST(MeritWatchdogTest, ANewRiseAfterAVerdictIsWatchedAgain) {
   EXPECT_EQ(watchdog.saved_x()[0], 4.0);
 }
 
+// A new subproblem changes the merit: the watch ends with no verdict, and
+// the next rise is watched from its own point.
+TEST(MeritWatchdogTest, ACancelledWatchGivesNoVerdict) {
+  MeritWatchdog watchdog(1, 1, 0);
+  watchdog.Watch(Vector::Constant(1, 1.0), Vector(), 10.0);
+  watchdog.Cancel();
+  EXPECT_FALSE(watchdog.watching());
+  EXPECT_EQ(watchdog.Check(20.0), Verdict::kIdle);
+  watchdog.Watch(Vector::Constant(1, 3.0), Vector(), 20.0);
+  EXPECT_EQ(watchdog.Check(25.0), Verdict::kWatching);
+  EXPECT_EQ(watchdog.Check(25.0), Verdict::kReturn);
+  EXPECT_EQ(watchdog.saved_x()[0], 3.0);
+}
+
 }  // namespace
 }  // namespace proxnlp::internal

@@ -383,17 +383,11 @@ TEST(SolverTest, UnconstrainedRisesAreUndoneWithinTheWatchedSteps) {
   EXPECT_GT(num_rises, 0);
 }
 
-// Gauss–Newton on Brown and Dennis's function takes full steps that raise
-// the cost; one that the two watched steps after it do not undo is returned
-// from: the next row lies below the row before the rise, and from there on
-// the cost never rises.
-TEST(SolverTest, AnUnconstrainedRiseNotUndoneIsReturnedFrom) {
+// The first rise of the cost that the two watched steps after it do not
+// undo is returned from: the next row lies below the row before the rise,
+// and from there on the cost never rises.
+void ExpectARiseReturnedFrom(const Solver::Summary& summary) {
   constexpr int kWatchedSteps = 2;
-  testing::BrownDennisGaussNewton brown_dennis;
-  Solver::Options options;
-  options.max_num_iterations = 60;
-  Solver::Summary summary;
-  Solve(options, &brown_dennis.problem, &summary);
   ASSERT_TRUE(summary.IsSolutionUsable()) << summary.FullReport();
   const auto& rows = summary.iterations;
   size_t returned_at = 0;
@@ -414,6 +408,41 @@ TEST(SolverTest, AnUnconstrainedRiseNotUndoneIsReturnedFrom) {
     EXPECT_LE(rows[i].cost, rows[i - 1].cost) << "iteration " << i;
   }
   EXPECT_LE(summary.final_cost, rows[returned_at].cost);
+}
+
+// Gauss–Newton on Brown and Dennis's function takes full steps that raise
+// the cost, and one of them is not undone by the watched steps.
+TEST(SolverTest, AnUnconstrainedRiseNotUndoneIsReturnedFrom) {
+  testing::BrownDennisGaussNewton brown_dennis;
+  Solver::Options options;
+  options.max_num_iterations = 60;
+  Solver::Summary summary;
+  Solve(options, &brown_dennis.problem, &summary);
+  ExpectARiseReturnedFrom(summary);
+}
+
+// c(x) = x₀ − 10⁶ ≤ 0, never active on Brown and Dennis's path.
+struct FarUpperBound {
+  template <typename T>
+  bool operator()(const T* x, T* c) const {
+    c[0] = x[0] - T(1e6);
+    return true;
+  }
+};
+
+// With a constraint row that is never active the merit is the cost, and a
+// rise is watched as without rows.
+TEST(SolverTest, ARiseWithNoRowActiveIsReturnedFrom) {
+  testing::BrownDennisGaussNewton brown_dennis;
+  brown_dennis.problem.AddInequalityConstraintBlock(
+      new ceres::AutoDiffCostFunction<FarUpperBound, 1, 4>(new FarUpperBound),
+      brown_dennis.x);
+  Solver::Options options;
+  options.max_num_iterations = 60;
+  Solver::Summary summary;
+  Solve(options, &brown_dennis.problem, &summary);
+  ExpectARiseReturnedFrom(summary);
+  EXPECT_EQ(summary.primal_infeasibility, 0.0);
 }
 
 // With x1 ≤ 0.5 the minimum is on the bound: for fixed x1 the best x2 is x1²,

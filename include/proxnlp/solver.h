@@ -162,9 +162,10 @@ struct Solver {
       /// with the largest merit of this many previous iterations of the
       /// current subproblem (μ and λ_e fixed) instead of the current merit,
       /// which lets full Newton steps through curved constraints (the
-      /// Maratos effect). Without constraint rows a rise of the cost is kept
-      /// only if one of the next two steps brings the cost below its value
-      /// before the rise; otherwise the solve returns to that point and is
+      /// Maratos effect). A rise from an iterate where no constraint row is
+      /// active (every iterate, without rows) is kept only if one of the
+      /// next two steps brings the merit below its value before the rise;
+      /// otherwise the solve returns to that point and the subproblem is
       /// monotone from there, as ceres::Solve's line search is by default.
       /// 0 gives the monotone Armijo test.
       int line_search_nonmonotone_memory = 4;
