@@ -501,14 +501,15 @@ bool Evaluator::EvaluateBlocks(const double* x, bool derivatives,
                                const Vector* multipliers, std::string* error) {
   const double start = Seconds();
   if (derivatives) {
-    ParallelFor(options_.num_threads,
-                static_cast<int>(program_.variables.size()), [&](int v) {
-                  const VariableBlock& variable = program_.variables[v];
-                  if (variable.manifold == nullptr) return;
-                  variable.manifold->PlusJacobian(
-                      x + variable.ambient_offset,
-                      plus_jacobians_.data() + plus_jacobian_offsets_[v]);
-                });
+    ParallelFor(
+        options_.num_threads, static_cast<int>(program_.variables.size()),
+        [&](int v) {
+          const VariableBlock& variable = program_.variables[v];
+          if (variable.manifold == nullptr) return;
+          variable.manifold->PlusJacobian(
+              x + variable.ambient_offset,
+              plus_jacobians_.data() + plus_jacobian_offsets_[v]);
+        });
   }
   // Blocks go to the threads in chunks that share one scratch space.
   constexpr int kBlocksPerChunk = 32;
@@ -635,8 +636,9 @@ void Evaluator::AddLossCurvature(const FunctionBlock& block,
     const double* g_p = loss_gradient(pair.p);
     double* weighted = weighted_loss_gradient_.data();
     for (int i = 0; i < tp; ++i) weighted[i] = state.loss_curvature * g_p[i];
-    hessian_pattern_.AddTransposeProduct(
-        pair.block_id, weighted, loss_gradient(pair.q), 1, hessian_.valuePtr());
+    hessian_pattern_.AddTransposeProduct(pair.block_id, weighted,
+                                         loss_gradient(pair.q), 1,
+                                         hessian_.valuePtr());
   }
 }
 

@@ -199,8 +199,9 @@ bool KktSolver::SolveWithLastFactorization(
   };
   // rhs holds −(r_x, r_λ), the right-hand side of K z = −r.
   Vector& solution = w.solution;
-  const GmresResult gmres = SolveWithPreconditionedGmres(
-      multiply, precondition, rhs, max_iterations, 1e-13, &solution, &w.gmres);
+  const GmresResult gmres =
+      SolveWithPreconditionedGmres(multiply, precondition, rhs, max_iterations,
+                                   1e-13, &solution, &w.gmres);
   if (gmres.num_iterations == 0 || !solution.allFinite()) return false;
   Vector& residual = w.residual;
   multiply(solution, &residual);

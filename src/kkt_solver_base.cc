@@ -166,10 +166,11 @@ KktSolverBase::SolveOutcome KktSolverBase::TrySolve(
   // pass over H and J, and the answer is the same.
   const double rhs_scale = 1.0 + rhs.lpNorm<Eigen::Infinity>();
   if (!AcceptsRefinedStep(refinement.residual_norm, rhs_scale) &&
-      !AcceptsRefinedStep(refinement.residual_norm,
-                          rhs_scale + KktInfNorm(hessian, jacobian, mask_, mu_,
-                                                 delta, &row_sums_) *
-                                          solution.lpNorm<Eigen::Infinity>())) {
+      !AcceptsRefinedStep(
+          refinement.residual_norm,
+          rhs_scale +
+              KktInfNorm(hessian, jacobian, mask_, mu_, delta, &row_sums_) *
+                  solution.lpNorm<Eigen::Infinity>())) {
     *error = "KktSolver: the refined step's residual " +
              std::to_string(refinement.residual_norm) +
              " is above the acceptance tolerance.";

@@ -111,10 +111,6 @@ class PdalMinimizer {
   // before the first iteration, so that no iteration allocates them.
   void SizeWorkspaces(KktSolver* kkt);
 
-  // The BCL updates at the current iterate while its subproblem is solved
-  // (to ω, or, while the constraints are not met to primal_tolerance, by
-  // Ceres's function tolerance for `last_step`, the step that led here).
-  // False (after ending the solve) when the problem is found infeasible.
   // Whether a rise from the iterate is watched (merit_watchdog.h): without
   // rows, or with augmented-Lagrangian rows none of which is active, where
   // the merit is the cost. Not when every row is a hard bound: those are
@@ -128,8 +124,13 @@ class PdalMinimizer {
     }
     return true;
   }
-  bool UpdateSubproblem(const Vector& c, double violation, bool constraints_met,
-                        const StepInfo& last_step);
+
+  // The BCL updates at the current iterate while its subproblem is solved
+  // (to ω, or, while the constraints are not met to primal_tolerance, by
+  // Ceres's function tolerance for `last_step`, the step that led here).
+  // False (after ending the solve) when the problem is found infeasible.
+  bool UpdateSubproblem(const Vector& c, double violation,
+                        bool constraints_met, const StepInfo& last_step);
 
   const MinimizerOptions& options_;
   const Program& program_;
@@ -194,28 +195,28 @@ void PdalMinimizer::SizeWorkspaces(KktSolver* kkt) {
   const int n = program_.num_tangent;
   const int m = m_;
   for (Vector* v : {&dx_, &violation_gradient_}) v->resize(n);
-  for (Vector* v :
-       {&c_, &user_c_, &normal_, &user_normal_, &dlambda_, &lambda_old_,
-        &estimate_, &filled_multipliers_, &certificate_.multipliers}) {
+  for (Vector* v : {&c_, &user_c_, &normal_, &user_normal_, &dlambda_,
+                    &lambda_old_, &estimate_, &filled_multipliers_,
+                    &certificate_.multipliers}) {
     v->resize(m);
   }
   x_old_.resize(program_.num_ambient);
   KktWorkspace& kkt_workspace = kkt_workspace_;
   kkt_workspace.lagrangian_gradient.resize(n);
-  for (Vector* v :
-       {&kkt_workspace.user_c, &kkt_workspace.user_lambda,
-        &kkt_workspace.projected, &kkt_workspace.iterate_estimate}) {
+  for (Vector* v : {&kkt_workspace.user_c, &kkt_workspace.user_lambda,
+                    &kkt_workspace.projected,
+                    &kkt_workspace.iterate_estimate}) {
     v->resize(m);
   }
   ActiveSetWorkspace& active = active_set_workspace_;
-  for (Vector* v :
-       {&active.first_dx, &active.r_x, &active.round_dx, &active.h_dx}) {
+  for (Vector* v : {&active.first_dx, &active.r_x, &active.round_dx,
+                    &active.h_dx}) {
     v->resize(n);
   }
-  for (Vector* v :
-       {&active.first_dlambda, &active.shift, &active.predicted, &active.normal,
-        &active.plus, &active.r_lambda, &active.residual_multipliers,
-        &active.round_dlambda, &active.j_dx}) {
+  for (Vector* v : {&active.first_dlambda, &active.shift, &active.predicted,
+                    &active.normal, &active.plus, &active.r_lambda,
+                    &active.residual_multipliers, &active.round_dlambda,
+                    &active.j_dx}) {
     v->resize(m);
   }
   active.model_active.reserve(m);
@@ -292,9 +293,9 @@ bool PdalMinimizer::UpdateSubproblem(const Vector& c, double violation,
     // can solve it: the outer update goes on (subproblem_stall.h).
     const bool hovering =
         !solved && update == 0 && stall_.enabled() &&
-        stall_.Update(
-            use_dual_iterate ? dual_iterate_stationarity : stationarity,
-            outer_->omega());
+        stall_.Update(use_dual_iterate ? dual_iterate_stationarity
+                                       : stationarity,
+                      outer_->omega());
     if (!solved && !hovering &&
         !(dual_iterate_estimate &&
           dual_iterate_stationarity <= outer_->omega())) {
@@ -337,8 +338,8 @@ bool PdalMinimizer::UpdateSubproblem(const Vector& c, double violation,
               TerminationType::INFEASIBLE,
               "Converged to a stationary point of the constraint violation "
               "that is not feasible (violation " +
-                  FormatViolation(user_violation) +
-                  "): " + LargestViolationsText(program_, user_normal) + ".");
+                  FormatViolation(user_violation) + "): " +
+                  LargestViolationsText(program_, user_normal) + ".");
           return false;
         }
         return true;
@@ -392,9 +393,9 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
       user_violation = projector_.Violation(user_c_);
     }
     const KktCertificate& certificate = certificate_;
-    ChooseKktCertificate(*evaluator_, projector_, scaling_, bounds_, iterate_.x,
-                         c, iterate_.shifted.lambda_plus, iterate_.lambda,
-                         options_.termination.primal_tolerance,
+    ChooseKktCertificate(*evaluator_, projector_, scaling_, bounds_,
+                         iterate_.x, c, iterate_.shifted.lambda_plus,
+                         iterate_.lambda, options_.termination.primal_tolerance,
                          options_.termination.dual_tolerance, &kkt_workspace_,
                          &certificate_);
     IterateReport report;
@@ -454,9 +455,9 @@ void PdalMinimizer::Run(const Vector& x0, const Vector& lambda0,
       }
       search_.UseMonotoneTest();
       merit_.Shift(subproblem, evaluator_->constraints(), &iterate_.shifted);
-      merit =
-          merit_.Value(subproblem, evaluator_->cost(),
-                       evaluator_->constraints(), iterate_.lambda, iterate_.x);
+      merit = merit_.Value(subproblem, evaluator_->cost(),
+                           evaluator_->constraints(), iterate_.lambda,
+                           iterate_.x);
     }
 
     // The outer loop, then the Newton step of the subproblem.

@@ -26,9 +26,9 @@ StepSearch::StepSearch(const StepSearchOptions& options, Evaluator* evaluator,
   for (Vector* v : {&correction_, &more_, &scaled_step_, &zero_r_x_}) {
     v->resize(n);
   }
-  for (Vector* v :
-       {&trial_lambda_, &c_trial_, &correction_dlambda_, &more_dlambda_,
-        &linearization_error_, &correction_r_lambda_}) {
+  for (Vector* v : {&trial_lambda_, &c_trial_, &correction_dlambda_,
+                    &more_dlambda_, &linearization_error_,
+                    &correction_r_lambda_}) {
     v->resize(m);
   }
   if (options_.nonmonotone_memory > 0) {
