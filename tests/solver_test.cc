@@ -421,21 +421,24 @@ TEST(SolverTest, AnUnconstrainedRiseNotUndoneIsReturnedFrom) {
   ExpectARiseReturnedFrom(summary);
 }
 
-// c(x) = x₀ − 10⁶ ≤ 0, never active on Brown and Dennis's path.
-struct FarUpperBound {
+// x₀ ≤ bound (on the first coordinate of the block).
+struct AtMost {
+  explicit AtMost(double bound) : bound(bound) {}
   template <typename T>
   bool operator()(const T* x, T* c) const {
-    c[0] = x[0] - T(1e6);
+    c[0] = x[0] - bound;  // x ≤ bound
     return true;
   }
+  double bound;
 };
 
 // With a constraint row that is never active the merit is the cost, and a
 // rise is watched as without rows.
 TEST(SolverTest, ARiseWithNoRowActiveIsReturnedFrom) {
   testing::BrownDennisGaussNewton brown_dennis;
+  // x₀ ≤ 10⁶, never active on Brown and Dennis's path.
   brown_dennis.problem.AddInequalityConstraintBlock(
-      new ceres::AutoDiffCostFunction<FarUpperBound, 1, 4>(new FarUpperBound),
+      new ceres::AutoDiffCostFunction<AtMost, 1, 4>(new AtMost(1e6)),
       brown_dennis.x);
   Solver::Options options;
   options.max_num_iterations = 60;
@@ -784,13 +787,6 @@ struct SteepParabola {
     return true;
   }
 };
-struct AtMostOne {
-  template <typename T>
-  bool operator()(const T* x, T* c) const {
-    c[0] = x[0] - 1.0;
-    return true;
-  }
-};
 
 TEST(SolverTest, ObjectiveScalingKeepsTheUsersUnits) {
   for (double max_gradient : {0.0, 100.0}) {
@@ -800,7 +796,7 @@ TEST(SolverTest, ObjectiveScalingKeepsTheUsersUnits) {
         new ceres::AutoDiffCostFunction<SteepParabola, 1, 1>(new SteepParabola),
         nullptr, &x);
     const ConstraintBlockId id = problem.AddInequalityConstraintBlock(
-        new AutoDiffFunction<AtMostOne, 1, 1>(new AtMostOne), &x);
+        new AutoDiffFunction<AtMost, 1, 1>(new AtMost(1.0)), &x);
     Solver::Options options = TightOptions();
     options.expert.objective_scaling_max_gradient = max_gradient;
     Solver::Summary summary;
@@ -1519,16 +1515,6 @@ TEST(SolverTest, IterationLimitEndsWithNoConvergence) {
   EXPECT_EQ(summary.num_iterations, 2);
   EXPECT_EQ(summary.iterations.size(), 3u);
 }
-
-struct AtMost {
-  explicit AtMost(double bound) : bound(bound) {}
-  template <typename T>
-  bool operator()(const T* x, T* c) const {
-    c[0] = x[0] - bound;  // x ≤ bound
-    return true;
-  }
-  double bound;
-};
 
 struct AtLeast {
   explicit AtLeast(double bound) : bound(bound) {}
