@@ -5,16 +5,13 @@
 #include <cmath>
 
 #include "all_finite.h"
+#include "block_arrays.h"
+#include "block_hessian.h"
 #include "parallel_for.h"
 #include "robust_loss_hessian.h"
 
 namespace proxnlp::internal {
 namespace {
-
-using RowMajorMatrix =
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-using MatrixRef = Eigen::Map<RowMajorMatrix>;
-using ConstMatrixRef = Eigen::Map<const RowMajorMatrix>;
 
 // Block sizes of the Hessian's rows and columns and of the Jacobian's
 // columns: one block per variable.
@@ -60,15 +57,6 @@ struct Evaluator::BlockState {
   double cost = 0.0;
 };
 
-// One entry of a block's Hessian contribution: the tangent block of
-// parameters (p, q), p's variable being the larger index.
-struct Evaluator::Pair {
-  int block_id;
-  int p;
-  int q;
-  int offset;  // into the block's pair values, tangent(p) × tangent(q)
-};
-
 // Space a block needs only while it is evaluated, shared by
 // the blocks of one chunk (see EvaluateBlocks) and grown as they need.
 struct Evaluator::Scratch {
@@ -78,19 +66,9 @@ struct Evaluator::Scratch {
   // written straight into the tangent Jacobian they equal).
   std::vector<double> ambient_jacobian;
   std::vector<double> uncorrected_values;
-  std::vector<double> ambient_hessian;
-  std::vector<int> ambient_hessian_offsets;
   std::vector<double> weights;
+  BlockHessianScratch hessian;
 };
-
-namespace {
-
-template <typename T>
-void GrowTo(std::vector<T>* v, size_t size) {
-  if (v->size() < size) v->resize(size);
-}
-
-}  // namespace
 
 Evaluator::Evaluator(const Program& program, const EvaluatorOptions& options)
     : program_(program),
@@ -256,10 +234,8 @@ bool Evaluator::EvaluateBlock(int index, const double* x, bool derivatives,
   GrowTo(&scratch->parameter_pointers, num_parameters);
   GrowTo(&scratch->jacobian_pointers, num_parameters);
   int ambient_on_manifolds = 0;
-  int ambient_total = 0;
   for (int p = 0; p < num_parameters; ++p) {
     const FunctionParameter& parameter = block.parameters[p];
-    ambient_total += parameter.size;
     if (parameter.variable >= 0) {
       scratch->parameter_pointers[p] =
           x + program_.variables[parameter.variable].ambient_offset;
@@ -402,99 +378,26 @@ bool Evaluator::EvaluateBlock(int index, const double* x, bool derivatives,
   }
 
   // Gauss–Newton blocks are formed during the assembly; blocks with
-  // second-order terms here, where their parameters are at hand.
+  // second-order terms here, where their parameters are at hand
+  // (block_hessian.h).
   if (!derivatives || !state.use_second_order ||
       state.pairs_begin == state.pairs_end) {
     return true;
   }
-  double* pair_values = pair_values_.data() + state.pair_values_offset;
-  const Pair* pairs_begin = pairs_.data() + state.pairs_begin;
-  const Pair* pairs_end = pairs_.data() + state.pairs_end;
-  bool any_weight = false;
-  for (int k = 0; k < rows; ++k) any_weight |= (weights[k] != 0.0);
-  // A residual block's pairs start from JᵀJ and a zero-weight block's are
-  // zero; otherwise the weighted Hessian below writes each pair whole.
-  const bool is_residual = block.kind == FunctionKind::kResidual;
-  if (is_residual || !any_weight) {
-    const Pair& last = *(pairs_end - 1);
-    const int size =
-        last.offset +
-        program_.variables[block.parameters[last.p].variable].tangent_size *
-            program_.variables[block.parameters[last.q].variable].tangent_size;
-    std::fill(pair_values, pair_values + size, 0.0);
-  }
-  if (is_residual) {
-    for (const Pair* pair = pairs_begin; pair != pairs_end; ++pair) {
-      const int tp =
-          program_.variables[block.parameters[pair->p].variable].tangent_size;
-      const int tq =
-          program_.variables[block.parameters[pair->q].variable].tangent_size;
-      MatrixRef out(pair_values + pair->offset, tp, tq);
-      ConstMatrixRef jp(jacobians + jacobian_offsets[pair->p], rows, tp);
-      ConstMatrixRef jq(jacobians + jacobian_offsets[pair->q], rows, tq);
-      out.noalias() += jp.transpose() * jq;
-    }
-  }
-  if (!any_weight) return true;
-  // One Euclidean parameter: its ambient Hessian is its one pair, in the
-  // same row-major layout, so the function writes it in place.
-  if (!is_residual && num_parameters == 1 && pairs_end - pairs_begin == 1 &&
-      program_.variables[block.parameters[0].variable].manifold == nullptr) {
-    double* pair = pair_values + pairs_begin->offset;
-    return block.second_order->EvaluateWeightedHessian(
-               scratch->parameter_pointers.data(), weights, pair) &&
-           AllFinite(pair, ambient_total * ambient_total);
-  }
-  GrowTo(&scratch->ambient_hessian, ambient_total * ambient_total);
-  if (!block.second_order->EvaluateWeightedHessian(
-          scratch->parameter_pointers.data(), weights,
-          scratch->ambient_hessian.data())) {
-    return false;
-  }
-  if (!AllFinite(scratch->ambient_hessian.data(),
-                 ambient_total * ambient_total)) {
-    return false;
-  }
-  // Offsets of the parameters in the ambient Hessian.
-  GrowTo(&scratch->ambient_hessian_offsets, num_parameters);
-  std::vector<int>& ambient_hessian_offsets = scratch->ambient_hessian_offsets;
-  ambient_hessian_offsets[0] = 0;
-  for (int p = 1; p < num_parameters; ++p) {
-    ambient_hessian_offsets[p] =
-        ambient_hessian_offsets[p - 1] + block.parameters[p - 1].size;
-  }
-  ConstMatrixRef hessian(scratch->ambient_hessian.data(), ambient_total,
-                         ambient_total);
-  for (const Pair* pair = pairs_begin; pair != pairs_end; ++pair) {
-    const VariableBlock& vp =
-        program_.variables[block.parameters[pair->p].variable];
-    const VariableBlock& vq =
-        program_.variables[block.parameters[pair->q].variable];
-    MatrixRef out(pair_values + pair->offset, vp.tangent_size, vq.tangent_size);
-    const auto h = hessian.block(ambient_hessian_offsets[pair->p],
-                                 ambient_hessian_offsets[pair->q],
-                                 vp.ambient_size, vq.ambient_size);
-    // The retraction's own second-order term, Σ_a ∂L/∂x_a ∂²Plus_a, is
-    // added per variable once all blocks are in (ManifoldCurvature).
-    if (vp.manifold == nullptr && vq.manifold == nullptr) {
-      if (is_residual) {
-        out += h;
-      } else {
-        out = h;
-      }
-    } else {
-      const ConstMatrixRef pp(plus_jacobian(block.parameters[pair->p].variable),
-                              vp.ambient_size, vp.tangent_size);
-      const ConstMatrixRef pq(plus_jacobian(block.parameters[pair->q].variable),
-                              vq.ambient_size, vq.tangent_size);
-      if (is_residual) {
-        out.noalias() += pp.transpose() * h * pq;
-      } else {
-        out.noalias() = pp.transpose() * h * pq;
-      }
-    }
-  }
-  return true;
+  BlockHessianInput input;
+  input.block = &block;
+  input.variables = &program_.variables;
+  input.pairs_begin = pairs_.data() + state.pairs_begin;
+  input.pairs_end = pairs_.data() + state.pairs_end;
+  input.parameters = scratch->parameter_pointers.data();
+  input.jacobians = jacobians;
+  input.jacobian_offsets = jacobian_offsets;
+  input.plus_jacobians = plus_jacobians_.data();
+  input.plus_jacobian_offsets = plus_jacobian_offsets_.data();
+  input.weights = weights;
+  return WriteBlockHessian(input,
+                           pair_values_.data() + state.pair_values_offset,
+                           &scratch->hessian);
 }
 
 bool Evaluator::EvaluateBlocks(const double* x, bool derivatives,
@@ -597,7 +500,7 @@ void Evaluator::Assemble(bool derivatives) {
       }
     }
     for (int k = state.pairs_begin; k < state.pairs_end; ++k) {
-      const Pair& pair = pairs_[k];
+      const HessianPair& pair = pairs_[k];
       if (state.use_second_order) {
         hessian_pattern_.AddDenseBlock(
             pair.block_id,
@@ -627,7 +530,7 @@ void Evaluator::AddLossCurvature(const FunctionBlock& block,
     return loss_gradients_.data() + offset;
   };
   for (int k = state.pairs_begin; k < state.pairs_end; ++k) {
-    const Pair& pair = pairs_[k];
+    const HessianPair& pair = pairs_[k];
     const int tp =
         program_.variables[block.parameters[pair.p].variable].tangent_size;
     // w·g_p g_qᵀ, as the product of two one-row matrices; w·g_p is formed

@@ -14,6 +14,7 @@
 
 #include "Eigen/Core"
 #include "Eigen/SparseCore"
+#include "block_hessian.h"
 #include "block_sparse_pattern.h"
 #include "manifold_curvature.h"
 #include "program.h"
@@ -110,7 +111,6 @@ class Evaluator {
 
  private:
   struct BlockState;
-  struct Pair;
   struct Scratch;
   bool EvaluateBlocks(const double* x, bool derivatives,
                       const Vector* multipliers, std::string* error);
@@ -146,7 +146,7 @@ class Evaluator {
   std::vector<double> jacobians_;
   // Hessian blocks of every block, and (second-order blocks only, whose
   // contribution is computed while the block is evaluated) their values.
-  std::vector<Pair> pairs_;
+  std::vector<HessianPair> pairs_;
   std::vector<double> pair_values_;
   // Per residual block with a loss under EXACT, per variable parameter p:
   // g_p = J_pᵀr (robust_loss_hessian.h); the block's w is in its state.
